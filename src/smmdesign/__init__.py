@@ -1,0 +1,3 @@
+"""smmdesign: where to mount robot arms, scored on exact self-motion manifolds."""
+
+__version__ = "0.1.0"

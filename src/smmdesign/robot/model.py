@@ -1,0 +1,246 @@
+"""The robot model (element (i)): URDF loaded by PyBullet, batched numpy kinematics.
+
+PyBullet parses the URDF; the joint frames, axes, limits and collision capsules used by the
+numpy fast path are read from PyBullet's view of it, so the URDF is the single source of truth.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+import pybullet as pb
+
+from smmdesign.errors import RobotModelError
+
+N_JOINTS = 7
+CIRCULAR_JOINTS = np.array([True, False, True, False, True, False, True])  # 4π ranges
+
+
+def default_urdf() -> Path:
+    """Path of the package's own xArm7 URDF (capsule collision geometry)."""
+    return Path(str(resources.files("smmdesign.robot") / "xarm7.urdf"))
+
+
+def _quat_to_matrix(q: tuple[float, ...]) -> np.ndarray:
+    return np.array(pb.getMatrixFromQuaternion(q), dtype=float).reshape(3, 3)
+
+
+def _rot_z(q: np.ndarray) -> np.ndarray:
+    c, s = np.cos(q), np.sin(q)
+    out = np.zeros(q.shape + (3, 3))
+    out[..., 0, 0] = c
+    out[..., 0, 1] = -s
+    out[..., 1, 0] = s
+    out[..., 1, 1] = c
+    out[..., 2, 2] = 1.0
+    return out
+
+
+@dataclass(frozen=True)
+class Capsules:
+    """Collision capsules: segment a-b in the frame of `link` (0 = base, i = link i), radius r."""
+
+    link: np.ndarray  # (C,) int
+    a: np.ndarray  # (C, 3) [m]
+    b: np.ndarray  # (C, 3) [m]
+    radius: np.ndarray  # (C,) [m]
+
+
+@dataclass(frozen=True)
+class Robot:
+    """A 7-DOF serial arm read from a URDF through PyBullet.
+
+    Attributes:
+        urdf_path: The URDF file.
+        tool_offset: Tool point in the flange (link 7) frame [m], (3,).
+        joint_limits: (7, 2) lower and upper limits [rad].
+        parent_to_joint: (7, 4, 4) fixed transform of joint i's frame in link i-1's frame.
+        capsules: Collision capsules of the base and every link.
+    """
+
+    urdf_path: Path
+    tool_offset: np.ndarray
+    joint_limits: np.ndarray
+    parent_to_joint: np.ndarray
+    capsules: Capsules
+    link_names: tuple[str, ...]
+    model_hash: str = field(default="")
+
+    # ---- kinematics ---------------------------------------------------------------------------
+    def link_poses(self, q: np.ndarray) -> np.ndarray:
+        """Poses of base and links 1..7 in the base frame.
+
+        Args:
+            q: Joint angles [rad], (..., 7).
+
+        Returns:
+            (..., 8, 4, 4): index 0 is the base (identity), index i the frame of link i.
+        """
+        q = np.asarray(q, dtype=float)
+        lead = q.shape[:-1]
+        qf = q.reshape(-1, N_JOINTS)
+        n = qf.shape[0]
+        out = np.zeros((n, 8, 4, 4))
+        out[:, :, 3, 3] = 1.0
+        out[:, 0, :3, :3] = np.eye(3)
+        rz = _rot_z(qf)  # (n, 7, 3, 3)
+        rot = np.broadcast_to(np.eye(3), (n, 3, 3))
+        pos = np.zeros((n, 3))
+        for i in range(N_JOINTS):
+            fixed = self.parent_to_joint[i]
+            pos = pos + rot @ fixed[:3, 3]
+            rot = (rot @ fixed[:3, :3]) @ rz[:, i]
+            out[:, i + 1, :3, :3] = rot
+            out[:, i + 1, :3, 3] = pos
+        return out.reshape(lead + (8, 4, 4))
+
+    def fk(self, q: np.ndarray) -> np.ndarray:
+        """Tool pose in the base frame, (..., 7) -> (..., 4, 4)."""
+        return self.tool_pose(self.link_poses(q))
+
+    def tool_pose(self, link_poses: np.ndarray) -> np.ndarray:
+        """Tool pose from link poses (..., 8, 4, 4) -> (..., 4, 4)."""
+        flange = link_poses[..., 7, :, :]
+        tool = flange.copy()
+        tool[..., :3, 3] = flange[..., :3, 3] + flange[..., :3, :3] @ self.tool_offset
+        return tool
+
+    def jacobian(self, q: np.ndarray) -> np.ndarray:
+        """Geometric Jacobian of the tool point in the base frame (rows: linear, angular).
+
+        Args:
+            q: Joint angles [rad], (..., 7).
+
+        Returns:
+            (..., 6, 7).
+        """
+        return self.jacobian_from_links(self.link_poses(q))
+
+    def jacobian_from_links(self, link_poses: np.ndarray) -> np.ndarray:
+        """Geometric Jacobian from link poses (..., 8, 4, 4) -> (..., 6, 7)."""
+        z = link_poses[..., 1:, :3, 2]  # (..., 7, 3) joint axes
+        p = link_poses[..., 1:, :3, 3]  # (..., 7, 3) joint origins
+        tip = self.tool_pose(link_poses)[..., None, :3, 3]
+        jv = np.cross(z, tip - p)
+        return np.concatenate([np.swapaxes(jv, -1, -2), np.swapaxes(z, -1, -2)], axis=-2)
+
+    def manipulability(self, q: np.ndarray) -> np.ndarray:
+        """Yoshikawa manipulability sqrt(det(J Jᵀ)), (..., 7) -> (...,); 0 at singularities."""
+        return manipulability_of(self.jacobian(q))
+
+    # ---- convenience ---------------------------------------------------------------------------
+    def within_limits(self, q: np.ndarray, tol: float = 0.0) -> np.ndarray:
+        """True where every joint lies within its limits (widened by `tol`), (..., 7) -> (...,)."""
+        lo, hi = self.joint_limits[:, 0] - tol, self.joint_limits[:, 1] + tol
+        return np.all((q >= lo) & (q <= hi), axis=-1)
+
+    def random_configurations(self, n: int, rng: np.random.Generator) -> np.ndarray:
+        """n configurations uniform within the joint limits, (n, 7)."""
+        lo, hi = self.joint_limits[:, 0], self.joint_limits[:, 1]
+        return lo + (hi - lo) * rng.random((n, N_JOINTS))
+
+
+def manipulability_of(jac: np.ndarray) -> np.ndarray:
+    """sqrt(det(J Jᵀ)) of Jacobians (..., 6, 7); clipped at 0 so singular poses give 0, not NaN."""
+    jjt = jac @ np.swapaxes(jac, -1, -2)
+    det = np.linalg.det(jjt)
+    return np.sqrt(np.clip(det, 0.0, None))
+
+
+def connect_direct() -> int:
+    """A new PyBullet client in DIRECT mode (no GUI)."""
+    return pb.connect(pb.DIRECT)
+
+
+def _read_model(client: int, body: int, tool_offset: np.ndarray) -> dict[str, object]:
+    n = pb.getNumJoints(body, physicsClientId=client)
+    revolute = [j for j in range(n)
+                if pb.getJointInfo(body, j, physicsClientId=client)[2] == pb.JOINT_REVOLUTE]
+    if len(revolute) != N_JOINTS or revolute != list(range(N_JOINTS)):
+        raise RobotModelError(f"expected 7 revolute joints first in the chain, found {len(revolute)}")
+    limits = np.zeros((N_JOINTS, 2))
+    fixed = np.tile(np.eye(4), (N_JOINTS, 1, 1))
+    names = [pb.getBodyInfo(body, physicsClientId=client)[0].decode()]
+    for j in range(N_JOINTS):
+        info = pb.getJointInfo(body, j, physicsClientId=client)
+        limits[j] = info[8], info[9]
+        if not np.allclose(info[13], (0.0, 0.0, 1.0), atol=1e-12):
+            raise RobotModelError(f"joint {j + 1} axis {info[13]} is not the local z axis")
+        names.append(info[12].decode())
+        # PyBullet reports the joint frame orientation inverted; checked against FK below.
+        fixed[j, :3, :3] = _quat_to_matrix(info[15]).T
+        fixed[j, :3, 3] = info[14]
+    if not np.all(limits[:, 0] < limits[:, 1]):
+        raise RobotModelError(f"joint limits must satisfy lower < upper, got {limits.tolist()}")
+    caps: list[tuple[int, np.ndarray, np.ndarray, float]] = []
+    for link in range(-1, N_JOINTS):
+        for shape in pb.getCollisionShapeData(body, link, physicsClientId=client):
+            if shape[2] != pb.GEOM_CAPSULE:
+                raise RobotModelError(f"link {names[link + 1]}: collision shapes must be capsules")
+            length, radius = shape[3][0], shape[3][1]
+            rot = _quat_to_matrix(shape[6])
+            centre = np.asarray(shape[5], dtype=float)
+            half = rot[:, 2] * length / 2
+            caps.append((link + 1, centre - half, centre + half, float(radius)))
+    capsules = Capsules(
+        link=np.array([c[0] for c in caps], dtype=int),
+        a=np.array([c[1] for c in caps]),
+        b=np.array([c[2] for c in caps]),
+        radius=np.array([c[3] for c in caps]),
+    )
+    return {"joint_limits": limits, "parent_to_joint": fixed, "capsules": capsules,
+            "link_names": tuple(names)}
+
+
+def load_xarm7(urdf_path: str | Path | None = None,
+               tool_offset: tuple[float, float, float] | np.ndarray = (0.0, 0.0, 0.0)) -> Robot:
+    """Load the xArm7 (or another 7-revolute-joint URDF with z axes) through PyBullet.
+
+    Args:
+        urdf_path: URDF file; the package's own xArm7 when None.
+        tool_offset: Tool point in the flange frame [m], a 3-vector.
+
+    Returns:
+        The robot model with tables read from PyBullet and checked against its FK.
+    """
+    path = Path(urdf_path) if urdf_path is not None else default_urdf()
+    offset = np.asarray(tool_offset, dtype=float)
+    if offset.shape != (3,) or not np.all(np.isfinite(offset)):
+        raise RobotModelError(f"tool_offset must be a finite 3-vector in metres, got {tool_offset!r}")
+    if not path.is_file():
+        raise RobotModelError(f"robot URDF {str(path)!r} does not exist")
+    text = path.read_bytes()
+    if b"<robot" not in text:
+        raise RobotModelError(f"robot URDF {str(path)!r} is not a URDF (no <robot> element)")
+    client = connect_direct()
+    try:
+        try:
+            body = pb.loadURDF(str(path), useFixedBase=True, physicsClientId=client)
+        except pb.error as exc:
+            raise RobotModelError(f"PyBullet cannot load robot URDF {str(path)!r}: {exc}") from exc
+        tables = _read_model(client, body, offset)
+        robot = Robot(urdf_path=path, tool_offset=offset,
+                      model_hash=hashlib.sha256(text + offset.tobytes()).hexdigest()[:16],
+                      **tables)  # type: ignore[arg-type]
+        _check_against_pybullet(robot, client, body)
+    finally:
+        pb.disconnect(client)
+    return robot
+
+
+def _check_against_pybullet(robot: Robot, client: int, body: int) -> None:
+    """Guard against a misread table: numpy FK must match PyBullet's at a test configuration."""
+    q = np.linspace(0.3, 0.9, N_JOINTS)
+    for j in range(N_JOINTS):
+        pb.resetJointState(body, j, q[j], physicsClientId=client)
+    mine = robot.link_poses(q)
+    for j in range(N_JOINTS):
+        state = pb.getLinkState(body, j, computeForwardKinematics=True, physicsClientId=client)
+        rot = _quat_to_matrix(state[5])
+        if (np.abs(mine[j + 1, :3, 3] - state[4]).max() > 1e-6
+                or np.abs(mine[j + 1, :3, :3] - rot).max() > 1e-5):
+            raise RobotModelError(f"numpy kinematics disagree with PyBullet at link {j + 1}")
