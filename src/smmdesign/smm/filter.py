@@ -1,0 +1,65 @@
+"""The Filter stage: joint limits, self-collision and obstacle collision of sampled configurations."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Protocol
+
+import numpy as np
+
+from smmdesign.robot.model import Robot
+from smmdesign.smm.geometry import segment_distance
+
+# Link pairs that MoveIt's SRDF keeps enabled for the xArm7 (0 = base): DESIGN.md §3.
+SELF_COLLISION_PAIRS: tuple[tuple[int, int], ...] = (
+    (0, 4), (0, 5), (0, 6), (0, 7), (1, 5), (1, 6), (1, 7), (2, 4), (2, 5), (2, 6), (2, 7))
+MOVING_LINKS = (1, 2, 3, 4, 5, 6, 7)
+
+
+class Obstacle(Protocol):
+    """Anything with a signed capsule clearance [m] (> 0 apart), expressed in the base frame."""
+
+    def capsule_clearance(self, a: np.ndarray, b: np.ndarray,
+                          radius: np.ndarray | float) -> np.ndarray: ...
+
+
+def capsules_in_base(robot: Robot, link_poses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Capsule end points in the base frame: (n, C, 3) each, from link poses (n, 8, 4, 4)."""
+    caps = robot.capsules
+    frames = link_poses[:, caps.link]  # (n, C, 4, 4)
+    rot, pos = frames[..., :3, :3], frames[..., :3, 3]
+    a = np.einsum("ncij,cj->nci", rot, caps.a) + pos
+    b = np.einsum("ncij,cj->nci", rot, caps.b) + pos
+    return a, b
+
+
+def _capsule_pairs(robot: Robot) -> tuple[np.ndarray, np.ndarray]:
+    link = robot.capsules.link
+    pairs = [(i, j) for li, lj in SELF_COLLISION_PAIRS
+             for i in np.flatnonzero(link == li) for j in np.flatnonzero(link == lj)]
+    arr = np.array(pairs, dtype=int).reshape(-1, 2)
+    return arr[:, 0], arr[:, 1]
+
+
+def self_collision_clearance(robot: Robot, link_poses: np.ndarray) -> np.ndarray:
+    """Smallest clearance [m] over the self-collision capsule pairs, (n, 8, 4, 4) -> (n,)."""
+    a, b = capsules_in_base(robot, link_poses)
+    i, j = _capsule_pairs(robot)
+    r = robot.capsules.radius
+    dist = segment_distance(a[:, i], b[:, i], a[:, j], b[:, j]) - (r[i] + r[j])
+    return dist.min(axis=1)
+
+
+def obstacle_clearance(robot: Robot, link_poses: np.ndarray,
+                       obstacles: Sequence[Obstacle]) -> np.ndarray:
+    """Smallest clearance [m] of the moving links to the obstacles (in the base frame) -> (n,)."""
+    n = link_poses.shape[0]
+    if not obstacles:
+        return np.full(n, np.inf)
+    moving = np.isin(robot.capsules.link, MOVING_LINKS)
+    a, b = capsules_in_base(robot, link_poses)
+    a, b, r = a[:, moving], b[:, moving], robot.capsules.radius[moving]
+    out = np.full(n, np.inf)
+    for obstacle in obstacles:
+        out = np.minimum(out, obstacle.capsule_clearance(a, b, r).min(axis=1))
+    return out

@@ -1,0 +1,129 @@
+"""Self-motion manifolds: exactness, coverage against random configurations, arc length."""
+
+import warnings
+
+import numpy as np
+import pytest
+
+from smmdesign.errors import SmmDesignError
+from smmdesign.smm import compute_smm, compute_smm_batch
+from smmdesign.smm.ik import ArmGeometry, angle_diff, ik_fixed_q7
+
+MAX_GAP = 0.02
+
+
+def test_closed_form_reproduces_poses(robot_tool, rng):
+    geom = ArmGeometry.from_robot(robot_tool)
+    q = robot_tool.random_configurations(500, rng)
+    flange = robot_tool.link_poses(q)[:, 7]
+    sol, valid = ik_fixed_q7(geom, flange, q[:, 6])
+    err = np.abs(robot_tool.link_poses(sol)[..., 7, :, :] - flange[:, None]).max(axis=(-1, -2))
+    assert np.all(err[valid] < 1e-12)
+    # The generating configuration is one of the (up to 8) roots.
+    dist = np.where(valid, np.abs(angle_diff(sol, q[:, None])).max(-1), np.inf)
+    assert dist.min(axis=1).max() < 1e-8
+
+
+def test_every_sample_reproduces_its_pose(robot_tool, rng):
+    q = robot_tool.random_configurations(60, rng)
+    poses = robot_tool.fk(q)
+    smm = compute_smm_batch(robot_tool, poses)
+    assert len(smm) > 0 and smm.n_targets == 60
+    err = np.abs(robot_tool.fk(smm.q) - poses[smm.target]).max(axis=(1, 2))
+    assert err.max() < 1e-9
+
+
+def test_smm_covers_random_configurations(robot, rng):
+    """For every q within limits, the SMM of FK(q) has a sample within max_gap of q (mod 2π)."""
+    q = robot.random_configurations(500, rng)
+    smm = compute_smm_batch(robot, robot.fk(q), step_deg=0.5, max_gap_rad=MAX_GAP)
+    dist = np.abs(angle_diff(smm.q, q[smm.target])).max(axis=1)
+    nearest = np.full(500, np.inf)
+    np.minimum.at(nearest, smm.target, dist)
+    assert nearest.max() <= MAX_GAP
+
+
+def _continuation_lengths(robot, q0: np.ndarray, h: float = 0.004, max_steps: int = 20000):
+    """Independent numerical null-space continuation from each q0 until the curve closes."""
+    n = q0.shape[0]
+    pose0 = robot.fk(q0)
+    q = q0.copy()
+    jac = robot.jacobian(q)
+    tangent = np.linalg.svd(jac)[2][:, -1]
+    length = np.zeros(n)
+    done = np.zeros(n, dtype=bool)
+    for step in range(max_steps):
+        active = ~done
+        if not active.any():
+            break
+        qa = q[active]
+        t0 = tangent[active]
+        # Midpoint predictor along the null space, keeping the direction consistent.
+        t_mid = np.linalg.svd(robot.jacobian(qa + 0.5 * h * t0))[2][:, -1]
+        t_mid *= np.sign(np.einsum("ni,ni->n", t_mid, t0))[:, None]
+        qn = qa + h * t_mid
+        for _ in range(3):  # Newton corrector back onto the pose
+            tp = robot.fk(qn)
+            tgt = pose0[active]
+            dp = tgt[:, :3, 3] - tp[:, :3, 3]
+            rerr = tgt[:, :3, :3] @ np.swapaxes(tp[:, :3, :3], 1, 2)
+            dw = 0.5 * np.stack([rerr[:, 2, 1] - rerr[:, 1, 2], rerr[:, 0, 2] - rerr[:, 2, 0],
+                                 rerr[:, 1, 0] - rerr[:, 0, 1]], axis=1)
+            qn = qn + np.einsum("nij,nj->ni", np.linalg.pinv(robot.jacobian(qn)),
+                                np.concatenate([dp, dw], axis=1))
+        t_new = np.linalg.svd(robot.jacobian(qn))[2][:, -1]
+        t_new *= np.sign(np.einsum("ni,ni->n", t_new, t_mid))[:, None]
+        length[active] += np.linalg.norm(angle_diff(qn, qa), axis=1)
+        q[active], tangent[active] = qn, t_new
+        back = np.linalg.norm(angle_diff(qn, q0[active]), axis=1)
+        closed = (length[active] > 20 * h) & (back < h)
+        length[np.flatnonzero(active)[closed]] += back[closed]
+        done[np.flatnonzero(active)[closed]] = True
+    return length, done
+
+
+def test_component_length_matches_numerical_continuation(robot):
+    rng = np.random.default_rng(7)
+    q = robot.random_configurations(40, rng)
+    mu = robot.manipulability(q)
+    q = q[mu > 0.02][:16]  # well-conditioned starting points
+    smm = compute_smm_batch(robot, robot.fk(q), step_deg=0.5, max_gap_rad=MAX_GAP)
+    length, closed = _continuation_lengths(robot, q)
+    assert closed.all()
+    for i in range(q.shape[0]):
+        mine = smm.of_target(i)
+        k = np.abs(angle_diff(mine.q, q[i])).max(axis=1).argmin()
+        comp = mine.component == mine.component[k]
+        assert mine.arc_weight[comp].sum() == pytest.approx(length[i], rel=0.01)
+
+
+def test_unreachable_and_bad_poses_give_empty_results(robot):
+    far = np.eye(4)
+    far[:3, 3] = (2.0, 0.0, 0.3)
+    nan = np.full((4, 4), np.nan)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        smm = compute_smm_batch(robot, np.stack([far, nan]))
+    assert len(smm) == 0 and smm.n_targets == 2
+    single = compute_smm(robot, far)
+    assert single.q.shape == (0, 7) and single.mu.shape == (0,)
+
+
+def test_arguments_are_validated(robot):
+    with pytest.raises(SmmDesignError, match="step_deg"):
+        compute_smm(robot, np.eye(4), step_deg=0.0)
+    with pytest.raises(SmmDesignError, match="max_gap_rad"):
+        compute_smm(robot, np.eye(4), max_gap_rad=-1.0)
+    with pytest.raises(SmmDesignError, match="pose_in_base"):
+        compute_smm(robot, np.eye(3))
+
+
+def test_masks_are_consistent(robot, rng):
+    q = robot.random_configurations(20, rng)
+    smm = compute_smm_batch(robot, robot.fk(q))
+    assert np.array_equal(smm.within_limits, robot.within_limits(smm.q))
+    assert not np.any(smm.self_collision_free & ~smm.within_limits)
+    assert np.array_equal(smm.feasible, smm.within_limits & smm.self_collision_free
+                          & smm.obstacle_free)
+    assert np.all(smm.arc_weight >= 0) and np.all(np.isfinite(smm.mu))
+    assert np.allclose(smm.mu, robot.manipulability(smm.q), rtol=1e-10, atol=1e-14)
