@@ -1,0 +1,133 @@
+"""The obstacle set O of the paper: ground plane, ridge canopy and extra obstacles."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from smmdesign.environment.box import Box
+from smmdesign.environment.halfspace import HalfSpace, ground
+from smmdesign.environment.obstacle import Obstacle
+from smmdesign.environment.ridge import Ridge
+from smmdesign.environment.transforms import rpy_to_matrix
+from smmdesign.errors import ConfigError
+
+_TOP_KEYS = {"ground", "ridge", "obstacles"}
+_RIDGE_KEYS = {"center", "height", "width", "length"}
+_OBSTACLE_KEYS = {"box": {"type", "center", "half_extents", "rpy_deg"},
+                  "halfspace": {"type", "normal", "offset"}}
+
+
+@dataclass(frozen=True, eq=False)
+class Environment:
+    """Ground plane (optional), ridge canopy and extra obstacles, all in the world frame.
+
+    Attributes:
+        ground: Whether the ground z <= 0 is an obstacle.
+        ridge: The canopy; per the paper only the shoulders are checked against it.
+        obstacles: Extra obstacles, checked against every moving link and the shoulders.
+    """
+
+    ground: bool = True
+    ridge: Ridge = field(default_factory=Ridge)
+    obstacles: tuple[Obstacle, ...] = ()
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.ground, bool | np.bool_):
+            raise ConfigError(f"ground must be true or false, got {self.ground!r}")
+        if not isinstance(self.ridge, Ridge):
+            raise ConfigError(f"ridge must be a Ridge, got {type(self.ridge).__name__}")
+        obstacles = tuple(self.obstacles)
+        for i, obstacle in enumerate(obstacles):
+            if not isinstance(obstacle, Obstacle):
+                raise ConfigError(f"obstacles[{i}] must implement capsule_clearance and "
+                                  f"expressed_in, got {type(obstacle).__name__}")
+        object.__setattr__(self, "ground", bool(self.ground))
+        object.__setattr__(self, "obstacles", obstacles)
+
+    def filter_obstacles(self) -> tuple[Obstacle, ...]:
+        """Obstacles the moving links are checked against in the SMM Filter stage.
+
+        The ground (if enabled) and the extra obstacles; not the ridge (paper Sec. IV).
+        """
+        return ((ground(),) if self.ground else ()) + self.obstacles
+
+    def shoulder_obstacles(self) -> tuple[Obstacle, ...]:
+        """Obstacles the immobile shoulders must not touch: ground, ridge and extra obstacles."""
+        return ((ground(),) if self.ground else ()) + (self.ridge,) + self.obstacles
+
+    @classmethod
+    def from_config(cls, d: Mapping[str, Any], path: str = "environment") -> Environment:
+        """Build from a config section; missing keys take the paper's values.
+
+        Example: `{ground: true, ridge: {center: [1, 0, 0], height: 0.8, width: 0.6,
+        length: 0.6}, obstacles: [{type: box, center: [...], half_extents: [...],
+        rpy_deg: [0, 0, 0]}, {type: halfspace, normal: [...], offset: ...}]}`. Box `rpy_deg` is
+        URDF roll-pitch-yaw in degrees (R = Rz(yaw) Ry(pitch) Rx(roll)).
+
+        Raises:
+            ConfigError: Naming the key path (e.g. `environment.obstacles[1].half_extents`).
+        """
+        return from_config(d, path)
+
+
+def from_config(d: Mapping[str, Any] | None, path: str = "environment") -> Environment:
+    """Environment from a config section (see Environment.from_config)."""
+    d = {} if d is None else d
+    _check_keys(d, _TOP_KEYS, path)
+    flag = d.get("ground", True)
+    if not isinstance(flag, bool):
+        raise ConfigError(f"{path}.ground must be true or false, got {flag!r}")
+    ridge_cfg = d.get("ridge", {}) or {}
+    _check_keys(ridge_cfg, _RIDGE_KEYS, f"{path}.ridge")
+    ridge = _build(Ridge, f"{path}.ridge", **ridge_cfg)
+    items = d.get("obstacles", []) or []
+    if not isinstance(items, list | tuple):
+        raise ConfigError(f"{path}.obstacles must be a list, got {items!r}")
+    obstacles = tuple(_obstacle(item, f"{path}.obstacles[{i}]") for i, item in enumerate(items))
+    return Environment(ground=flag, ridge=ridge, obstacles=obstacles)
+
+
+def _obstacle(item: Any, path: str) -> Obstacle:
+    if not isinstance(item, Mapping):
+        raise ConfigError(f"{path} must be a mapping with a 'type', got {item!r}")
+    kind = item.get("type")
+    if kind not in _OBSTACLE_KEYS:
+        raise ConfigError(f"{path}.type must be one of {sorted(_OBSTACLE_KEYS)}, got {kind!r}")
+    _check_keys(item, _OBSTACLE_KEYS[kind], path)
+    args = {k: v for k, v in item.items() if k != "type"}
+    if kind == "box":
+        for key in ("center", "half_extents"):
+            if key not in args:
+                raise ConfigError(f"{path}.{key} is required for a box")
+        rpy = args.pop("rpy_deg", [0.0, 0.0, 0.0])
+        try:
+            rpy_arr = np.array(rpy, dtype=float)
+        except (TypeError, ValueError) as exc:
+            raise ConfigError(f"{path}.rpy_deg must be 3 finite angles [deg], got {rpy!r}") from exc
+        if rpy_arr.shape != (3,) or not np.all(np.isfinite(rpy_arr)):
+            raise ConfigError(f"{path}.rpy_deg must be 3 finite angles [deg], got {rpy!r}")
+        return _build(Box, path, rotation=rpy_to_matrix(np.radians(rpy_arr)), **args)
+    for key in ("normal", "offset"):
+        if key not in args:
+            raise ConfigError(f"{path}.{key} is required for a halfspace")
+    return _build(HalfSpace, path, **args)
+
+
+def _build(cls: type, path: str, **kwargs: Any) -> Any:
+    """Construct `cls`, prefixing the key path to the field name in any ConfigError."""
+    try:
+        return cls(**kwargs)
+    except ConfigError as exc:
+        raise ConfigError(f"{path}.{exc}") from exc
+
+
+def _check_keys(d: Any, allowed: set[str], path: str) -> None:
+    if not isinstance(d, Mapping):
+        raise ConfigError(f"{path} must be a mapping, got {d!r}")
+    unknown = sorted(set(d) - allowed)
+    if unknown:
+        raise ConfigError(f"{path} has unknown keys {unknown}; allowed keys: {sorted(allowed)}")

@@ -1,0 +1,90 @@
+"""The pepper task generator of the paper (Sec. IV): P_i, C_i frames in the ridge canopy."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+
+from smmdesign.environment.fields import positive, real
+from smmdesign.environment.ridge import Ridge
+from smmdesign.environment.transforms import rot_x, rot_y, translation
+from smmdesign.errors import ConfigError
+from smmdesign.task.taskset import TaskSet
+
+SEEDS_PER_BASE = 1000  # taskset_seed(base, name) = base * 1000 + index(name)
+_HELDOUT = re.compile(r"heldout_(\d{2,3})")
+
+
+def generate_taskset(ridge: Ridge, n_pairs: int, seed: int, sigma1: float = 0.35,
+                     sigma2: float = 0.5, peduncle_offset: float = 0.12) -> TaskSet:
+    """Sample N pepper/peduncle frame pairs in the canopy.
+
+    P_i = T(p_i) Rx(pi/2 + delta1_i) Ry(pi/2 + delta2_i) and C_i = P_i Ty(d), with p_i uniform
+    in the ridge volume, delta1 ~ N(0, sigma1), delta2 ~ N(0, sigma2). The Generator
+    `default_rng(seed)` draws, in this order, the points (Ridge.sample_points), then delta1 (N,),
+    then delta2 (N,).
+
+    Args:
+        ridge: The canopy.
+        n_pairs: N >= 1.
+        seed: Non-negative integer seed.
+        sigma1: Standard deviation of delta1 [rad], >= 0.
+        sigma2: Standard deviation of delta2 [rad], >= 0.
+        peduncle_offset: d, pepper centre to cutting point along P's y axis [m], > 0.
+
+    Returns:
+        The task set, attrs holding the seed and every generator setting.
+    """
+    n_pairs = _non_negative_int(n_pairs, "n_pairs", minimum=1)
+    seed = _non_negative_int(seed, "seed")
+    sigma1, sigma2 = (_non_negative(s, name) for s, name in ((sigma1, "sigma1"),
+                                                             (sigma2, "sigma2")))
+    peduncle_offset = positive(peduncle_offset, "peduncle_offset")
+    rng = np.random.default_rng(seed)
+    points = ridge.sample_points(n_pairs, rng)
+    delta1 = rng.normal(0.0, sigma1, n_pairs)
+    delta2 = rng.normal(0.0, sigma2, n_pairs)
+    pepper_in_world = translation(points) @ rot_x(np.pi / 2 + delta1) @ rot_y(np.pi / 2 + delta2)
+    cut_in_world = pepper_in_world @ translation(np.array([0.0, peduncle_offset, 0.0]))
+    attrs = {
+        "seed": seed, "n_pairs": n_pairs, "sigma1": sigma1, "sigma2": sigma2,
+        "peduncle_offset": peduncle_offset, "ridge_center": np.array(ridge.center),
+        "ridge_height": ridge.height, "ridge_width": ridge.width, "ridge_length": ridge.length,
+        "ridge_rotation": np.array(ridge.rotation),
+    }
+    return TaskSet(pepper_in_world, cut_in_world, attrs)
+
+
+def taskset_seed(base_seed: int, name: str) -> int:
+    """Deterministic, distinct seed of a named task set.
+
+    `train` gets base_seed * 1000, `heldout_NN` (NN = 00 ... 998) gets base_seed * 1000 + 1 + NN,
+    so different names never share a seed and different base seeds never overlap.
+
+    Raises:
+        ConfigError: For a negative base seed or a name other than `train` / `heldout_NN`.
+    """
+    base_seed = _non_negative_int(base_seed, "base_seed")
+    if name == "train":
+        index = 0
+    else:
+        match = _HELDOUT.fullmatch(name) if isinstance(name, str) else None
+        if match is None or int(match.group(1)) > SEEDS_PER_BASE - 2:
+            raise ConfigError(f"task set name must be 'train' or 'heldout_NN' with NN in "
+                              f"[00, {SEEDS_PER_BASE - 2}], got {name!r}")
+        index = 1 + int(match.group(1))
+    return base_seed * SEEDS_PER_BASE + index
+
+
+def _non_negative_int(value: object, name: str, minimum: int = 0) -> int:
+    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < minimum:
+        raise ConfigError(f"{name} must be an integer in [{minimum}, inf), got {value!r}")
+    return int(value)
+
+
+def _non_negative(value: object, name: str) -> float:
+    out = real(value, name)
+    if out < 0.0:
+        raise ConfigError(f"{name} must be in [0, inf) [rad], got {out!r}")
+    return out

@@ -1,0 +1,106 @@
+"""Task-set files `results/tasks/{taskset}.h5`: datasets P, C (N, 4, 4) and generator attrs."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+
+import smmdesign
+from smmdesign.errors import ArtifactError
+from smmdesign.io import SCHEMA_VERSION, atomic_path
+from smmdesign.task.taskset import TaskSet, taskset_problem
+
+KIND = "taskset"
+_RESERVED = {"schema_version", "package_version", "kind", "complete"}
+
+
+def write_taskset(path: str | Path, taskset: TaskSet) -> None:
+    """Write a task set atomically (the `complete` attribute is set True last).
+
+    Args:
+        path: Target `.h5` file; its folder is created if needed.
+        taskset: Frames and attrs (generator settings, seed) to store.
+
+    Raises:
+        ArtifactError: If the task set is invalid (same checks as read_taskset).
+    """
+    P = np.asarray(taskset.P, dtype=float)
+    C = np.asarray(taskset.C, dtype=float)
+    problem = taskset_problem(P, C)
+    if problem is not None:
+        raise ArtifactError(f"refusing to write task set {str(path)!r}: {problem}")
+    clash = sorted(_RESERVED & set(taskset.attrs))
+    if clash:
+        raise ArtifactError(f"refusing to write task set {str(path)!r}: attrs {clash} are "
+                            f"reserved for the file format")
+    with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
+        f.create_dataset("P", data=P, dtype="f8")
+        f.create_dataset("C", data=C, dtype="f8")
+        for key, value in taskset.attrs.items():
+            f.attrs[key] = value
+        f.attrs["schema_version"] = SCHEMA_VERSION
+        f.attrs["package_version"] = smmdesign.__version__
+        f.attrs["kind"] = KIND
+        f.attrs["complete"] = True
+
+
+def read_taskset(path: str | Path) -> TaskSet:
+    """Read and validate a task-set file.
+
+    Raises:
+        ArtifactError: Naming the file and the problem: missing file, not HDF5, incomplete
+            (no `complete` flag or False), another schema_version or kind, missing datasets,
+            shape mismatch, empty set, NaN/inf, or frames not in SE(3) to 1e-9.
+    """
+    name = str(path)
+    if not Path(path).is_file():
+        raise ArtifactError(f"task set {name!r} does not exist")
+    if not h5py.is_hdf5(path):
+        raise ArtifactError(f"task set {name!r} is not an HDF5 file")
+    try:
+        with h5py.File(path, "r") as f:
+            attrs = {key: _plain(value) for key, value in f.attrs.items()}
+            _check_header(name, attrs)
+            frames = {}
+            for key in ("P", "C"):
+                if key not in f or not isinstance(f[key], h5py.Dataset):
+                    raise ArtifactError(f"task set {name!r} has no dataset {key!r}")
+                frames[key] = np.asarray(f[key][()])
+    except OSError as exc:
+        raise ArtifactError(f"task set {name!r} cannot be read as HDF5: {exc}") from exc
+    for key, data in frames.items():
+        if not np.issubdtype(data.dtype, np.floating):
+            raise ArtifactError(f"task set {name!r}: dataset {key!r} has dtype {data.dtype}, "
+                                f"expected float64")
+    P, C = frames["P"].astype(float), frames["C"].astype(float)
+    problem = taskset_problem(P, C)
+    if problem is not None:
+        raise ArtifactError(f"task set {name!r}: {problem}")
+    return TaskSet(P, C, {k: v for k, v in attrs.items() if k not in _RESERVED})
+
+
+def _check_header(name: str, attrs: dict[str, Any]) -> None:
+    if "complete" not in attrs:
+        raise ArtifactError(f"task set {name!r} is incomplete: no 'complete' attribute")
+    if attrs["complete"] is not True:
+        raise ArtifactError(f"task set {name!r} is incomplete: complete = {attrs['complete']!r}")
+    version = attrs.get("schema_version")
+    if version != SCHEMA_VERSION:
+        raise ArtifactError(f"task set {name!r} has schema_version {version!r}; this smmdesign "
+                            f"reads schema_version {SCHEMA_VERSION} only")
+    if attrs.get("kind") != KIND:
+        raise ArtifactError(f"task set {name!r} has kind {attrs.get('kind')!r}, expected {KIND!r}")
+
+
+def _plain(value: Any) -> Any:
+    """HDF5 attribute value as a plain Python value (numpy arrays stay arrays)."""
+    if isinstance(value, bytes):
+        return value.decode()
+    if isinstance(value, np.bool_):
+        return bool(value)
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
