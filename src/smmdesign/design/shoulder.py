@@ -1,0 +1,147 @@
+"""Shoulder feasibility: the arms' immobile parts must clear the ridge, the ground and each other.
+
+Each arm's immobile part is what does not move whatever the joint angles: the base capsules
+(link 0) plus one q1-invariant capsule along the joint-1 axis from the base origin to the shoulder
+point S (the origin of links 1 and 2, where axes 1, 2, 3 meet), as thick as link 1's thickest
+capsule. A design whose immobile parts touch the ridge, the ground or each other has tau = 0
+(paper Sec. III).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from smmdesign.design.parameterization import as_rho, base_poses
+
+if TYPE_CHECKING:
+    from smmdesign.robot import Robot
+
+_EPS = 1e-12  # [m^2] squared segment length below which a segment is treated as a point
+
+
+def segment_distance(p1: np.ndarray, q1: np.ndarray, p2: np.ndarray,
+                     q2: np.ndarray) -> np.ndarray:
+    """Distance between segments p1-q1 and p2-q2 (Ericson, Real-Time Collision Detection, 5.1.9).
+
+    Args:
+        p1, q1: Ends of the first segments, (..., 3) [m].
+        p2, q2: Ends of the second segments, broadcastable to (..., 3) [m].
+
+    Returns:
+        (...) the minimum distance between the segments [m]; degenerate segments are points.
+    """
+    p1, q1, p2, q2 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (p1, q1, p2, q2)))
+    d1, d2, r = q1 - p1, q2 - p2, p1 - p2
+    a = np.einsum("...i,...i->...", d1, d1)
+    e = np.einsum("...i,...i->...", d2, d2)
+    f = np.einsum("...i,...i->...", d2, r)
+    c = np.einsum("...i,...i->...", d1, r)
+    b = np.einsum("...i,...i->...", d1, d2)
+    point1, point2 = a <= _EPS, e <= _EPS
+    safe_a = np.where(point1, 1.0, a)
+    safe_e = np.where(point2, 1.0, e)
+    denom = a * e - b * b
+    parallel = denom <= _EPS * np.maximum(a * e, _EPS)
+    # Parameter of the closest point on line 1 to line 2, clamped; any s for parallel lines.
+    s = np.where(parallel, 0.0, np.clip((b * f - c * e) / np.where(parallel, 1.0, denom), 0, 1))
+    t = (b * s + f) / safe_e
+    # Clamp t to [0, 1] and recompute s for the clamped end.
+    s = np.where(t < 0, np.clip(-c / safe_a, 0, 1),
+                 np.where(t > 1, np.clip((b - c) / safe_a, 0, 1), s))
+    t = np.clip(t, 0, 1)
+    # Degenerate segments: a point against a segment, or two points.
+    s = np.where(point1, 0.0, s)
+    t = np.where(point1, np.clip(f / safe_e, 0, 1), t)
+    s = np.where(point2 & ~point1, np.clip(-c / safe_a, 0, 1), s)
+    t = np.where(point2, 0.0, t)
+    diff = (p1 + s[..., None] * d1) - (p2 + t[..., None] * d2)
+    return np.sqrt(np.einsum("...i,...i->...", diff, diff))
+
+
+def immobile_capsules(robot: Robot) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Capsules of one arm's immobile part in its base frame.
+
+    Returns:
+        (a (K, 3), b (K, 3), radius (K,)) [m]: the base capsules, then the joint-1 axis capsule
+        from the base origin to the shoulder point.
+    """
+    caps = robot.capsules
+    base = caps.link == 0
+    link1 = caps.link == 1
+    shoulder = robot.link_poses(np.zeros(7))[1, :3, 3]
+    r_axis = float(caps.radius[link1].max()) if np.any(link1) else float(caps.radius.max())
+    a = np.vstack([caps.a[base], np.zeros((1, 3))])
+    b = np.vstack([caps.b[base], shoulder[None]])
+    radius = np.concatenate([caps.radius[base], [r_axis]])
+    return a, b, radius
+
+
+def _to_world(pose: np.ndarray, points: np.ndarray) -> np.ndarray:
+    # pose (..., 4, 4), points (K, 3) -> (..., K, 3)
+    return np.einsum("...ij,kj->...ki", pose[..., :3, :3], points) + pose[..., None, :3, 3]
+
+
+def immobile_capsules_in_world(robot: Robot, rho: np.ndarray) -> dict[str, np.ndarray]:
+    """Both arms' immobile capsules in the world for designs rho (..., 5).
+
+    Returns:
+        {"a0", "b0", "a1", "b1"}: segment ends (..., K, 3) [m] of arm 0 and arm 1, and
+        "radius" (K,) [m].
+    """
+    a, b, radius = immobile_capsules(robot)
+    b0_in_world, b1_in_world = base_poses(rho)
+    return {"a0": _to_world(b0_in_world, a), "b0": _to_world(b0_in_world, b),
+            "a1": _to_world(b1_in_world, a), "b1": _to_world(b1_in_world, b), "radius": radius}
+
+
+def _ground_obstacle() -> Any:
+    from smmdesign.environment import ground  # lazy: environment imports are heavier
+
+    return ground()
+
+
+def shoulder_clearances(robot: Robot, rho: np.ndarray, environment: Any) -> dict[str, np.ndarray]:
+    """Smallest signed clearances [m] of the two arms' immobile parts.
+
+    Args:
+        robot: The arm model (both arms are the same robot).
+        rho: Designs (..., 5).
+        environment: A `smmdesign.environment.Environment` (uses `ridge`, `ground` and the
+            extra `obstacles`).
+
+    Returns:
+        {"ridge", "ground", "obstacles", "arms"}: each (...) [m], > 0 when apart; "ground" is
+        +inf without a ground, "obstacles" +inf without extra obstacles; "arms" is the clearance
+        between arm 0's and arm 1's immobile parts.
+    """
+    rho = as_rho(rho)
+    caps = immobile_capsules_in_world(robot, rho)
+    radius = caps["radius"]
+    a = np.concatenate([caps["a0"], caps["a1"]], axis=-2)  # (..., 2K, 3)
+    b = np.concatenate([caps["b0"], caps["b1"]], axis=-2)
+    r2 = np.concatenate([radius, radius])
+    none = np.full(rho.shape[:-1], np.inf)
+
+    def clearance(obstacles: tuple[Any, ...]) -> np.ndarray:
+        out = none
+        for obstacle in obstacles:
+            out = np.minimum(out, obstacle.capsule_clearance(a, b, r2).min(axis=-1))
+        return out
+
+    out = {"ridge": clearance((environment.ridge,)),
+           "ground": clearance((_ground_obstacle(),) if environment.ground else ()),
+           "obstacles": clearance(tuple(getattr(environment, "obstacles", ())))}
+    # Arm 0 capsule i against arm 1 capsule j: (..., K, K).
+    dist = segment_distance(caps["a0"][..., :, None, :], caps["b0"][..., :, None, :],
+                            caps["a1"][..., None, :, :], caps["b1"][..., None, :, :])
+    out["arms"] = (dist - radius[:, None] - radius[None, :]).min(axis=(-2, -1))
+    return out
+
+
+def shoulder_feasible(robot: Robot, rho: np.ndarray, environment: Any) -> bool | np.ndarray:
+    """True where every immobile-part clearance is > 0: a bool for one design (5,), else (...)."""
+    clear = shoulder_clearances(robot, rho, environment)
+    ok = np.all(np.stack(list(clear.values())) > 0, axis=0)
+    return bool(ok) if np.ndim(ok) == 0 else ok

@@ -1,0 +1,322 @@
+"""PSO over the design grid with memoized evaluations (paper Secs. III and IV-D).
+
+The swarm is pyswarms' global-best PSO, stepped through its backend (`create_swarm`, `Star`
+topology, `compute_pbest`): each iteration snaps every particle to the grid, evaluates each unique
+grid design that is not memoized yet (in grid-index order, in parallel processes when threads > 1,
+each result stored in the design cache as soon as it completes), then moves the swarm. pyswarms
+minimises, so its cost is -objective.
+
+Determinism: the initial positions come from a seeded numpy Generator; pyswarms draws from the
+global numpy RNG, so it runs on its own seeded global state, swapped in around every pyswarms
+call and out again. Evaluations run elsewhere (or do not touch that state), so the trajectory
+depends only on the seed and the objective values, not on `threads` or on what was cached: a
+killed run resumed with the same seed and cache replays the same trajectory at no cost up to
+where it was killed.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import multiprocessing
+import os
+import signal
+import sys
+import time
+from collections.abc import Callable, Iterator, Mapping
+from concurrent.futures import Future, ProcessPoolExecutor, as_completed
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+import pandas as pd
+
+from smmdesign.design.parameterization import DESIGN_FIELDS, N_DESIGN
+from smmdesign.design.space import SearchSpace
+from smmdesign.errors import ConfigError
+from smmdesign.optimize.cache import check_record
+
+Objective = Callable[[np.ndarray], Mapping[str, Any]]
+_START_METHOD = "spawn"  # workers never inherit locks, PyBullet clients or h5py handles
+_PR_SET_PDEATHSIG = 1  # linux/prctl.h
+
+
+class Memo(Protocol):
+    """What run_pso needs from a cache: DesignCache satisfies it."""
+
+    def get(self, rho: np.ndarray) -> dict[str, float] | None: ...
+    def put(self, rho: np.ndarray, record: Mapping[str, Any]) -> None: ...
+
+
+class _MemoryMemo:
+    """The memo used when no persistent cache is given."""
+
+    def __init__(self, space: SearchSpace) -> None:
+        self.space = space
+        self._rows: dict[tuple[int, ...], dict[str, float]] = {}
+
+    def get(self, rho: np.ndarray) -> dict[str, float] | None:
+        return self._rows.get(self.space.index(rho))  # type: ignore[arg-type]
+
+    def put(self, rho: np.ndarray, record: Mapping[str, Any]) -> None:
+        self._rows[self.space.index(rho)] = dict(record)  # type: ignore[index]
+
+
+@dataclass(frozen=True)
+class IterationInfo:
+    """What on_iteration receives after each iteration."""
+
+    iteration: int
+    positions: np.ndarray  # (n_particles, 5) snapped designs evaluated this iteration
+    objectives: np.ndarray  # (n_particles,)
+    best_rho: np.ndarray  # (5,) best design so far
+    best_value: float
+    n_new_evaluations: int
+    n_cache_hits: int
+    seconds: float
+
+
+@dataclass(frozen=True)
+class PSOResult:
+    """Outcome of run_pso.
+
+    Attributes:
+        best_rho: (5,) best grid design found.
+        best_value: Its objective.
+        best_record: Its full record (objective, extra columns, seconds).
+        evaluations: Objective evaluations made by this run (memoized designs excluded).
+        cache_hits: Particle evaluations answered by the memo (n_particles * iterations -
+            evaluations).
+        history: One row per iteration: iteration, best_objective, mean_objective,
+            n_new_evaluations, n_cache_hits, seconds, best_<field> for the design fields.
+        positions: (iterations, n_particles, 5) snapped designs of every iteration.
+        objectives: (iterations, n_particles) their objectives.
+        seconds: Wall time of the run [s].
+        distinct_designs: Number of distinct grid designs the swarm visited, i.e. the cost of
+            the run from an empty cache; the same for a fresh, a resumed or a replayed run.
+        evaluation_seconds: Sum of the recorded evaluation times of those designs [s] (NaN
+            entries skipped); like distinct_designs, independent of what was cached before.
+    """
+
+    best_rho: np.ndarray
+    best_value: float
+    best_record: dict[str, float]
+    evaluations: int
+    cache_hits: int
+    history: pd.DataFrame
+    positions: np.ndarray
+    objectives: np.ndarray
+    seconds: float = field(default=0.0)
+    distinct_designs: int = field(default=0)
+    evaluation_seconds: float = field(default=0.0)
+
+
+class _GlobalRandomScope:
+    """A private numpy global RNG state, active only inside `with scope:` blocks."""
+
+    def __init__(self, seed: int) -> None:
+        self._state = np.random.RandomState(seed).get_state()
+
+    @contextmanager
+    def active(self) -> Iterator[None]:
+        # The legacy global RNG on purpose: it is what pyswarms draws from.
+        outer = np.random.get_state()  # noqa: NPY002
+        np.random.set_state(self._state)  # noqa: NPY002
+        try:
+            yield
+        finally:
+            self._state = np.random.get_state()  # noqa: NPY002
+            np.random.set_state(outer)  # noqa: NPY002
+
+
+# ---- evaluation (also in worker processes) ------------------------------------------------------
+_WORKER_OBJECTIVE: Objective | None = None
+
+
+def _die_with_parent(parent_pid: int) -> None:
+    """Make this worker die when the optimizer process does (Linux), so a killed run leaves
+    no orphan evaluating queued designs whose results nobody stores."""
+    if sys.platform.startswith("linux"):
+        try:
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
+        except (OSError, AttributeError):
+            pass
+    if os.getppid() != parent_pid:  # the parent died before prctl took effect
+        os._exit(1)
+
+
+def _init_worker(objective: Objective, parent_pid: int) -> None:
+    global _WORKER_OBJECTIVE
+    _die_with_parent(parent_pid)
+    _WORKER_OBJECTIVE = objective
+
+
+def _timed_call(objective: Objective, rho: np.ndarray) -> dict[str, float]:
+    start = time.perf_counter()
+    record = dict(objective(rho.copy()))
+    record.setdefault("seconds", time.perf_counter() - start)
+    return check_record(record)
+
+
+def _worker_call(rho: np.ndarray) -> dict[str, float]:
+    assert _WORKER_OBJECTIVE is not None, "worker not initialised"
+    return _timed_call(_WORKER_OBJECTIVE, rho)
+
+
+def _evaluate_pending(pending: list[np.ndarray], objective: Objective, memo: Memo,
+                      pool: ProcessPoolExecutor | None) -> None:
+    """Evaluate designs (in the given order) and put each record as soon as it completes."""
+    if pool is None:
+        for rho in pending:
+            memo.put(rho, _timed_call(objective, rho))
+        return
+    futures: dict[Future[dict[str, float]], np.ndarray] = {
+        pool.submit(_worker_call, rho): rho for rho in pending}
+    failure: BaseException | None = None
+    for fut in as_completed(futures):
+        if fut.cancelled():
+            continue
+        error = fut.exception()
+        if error is None:
+            memo.put(futures[fut], fut.result())  # stored as soon as it completes
+        elif failure is None:
+            failure = error
+            for other in futures:  # drop the queued ones; the running ones still finish
+                other.cancel()
+    if failure is not None:
+        raise failure
+
+
+def _evaluate_swarm(positions: np.ndarray, space: SearchSpace, objective: Objective, memo: Memo,
+                    pool: ProcessPoolExecutor | None) -> tuple[np.ndarray, int]:
+    """Objectives (n,) of snapped positions (n, 5) and the number of new evaluations."""
+    index = np.asarray(space.index(positions)).reshape(-1, N_DESIGN)
+    unique = np.unique(index, axis=0)  # lexicographic grid-index order
+    pending = [space.value(k) for k in unique if memo.get(space.value(k)) is None]
+    _evaluate_pending(pending, objective, memo, pool)
+    values = np.empty(len(positions))
+    for i, k in enumerate(index):
+        row = memo.get(space.value(k))
+        assert row is not None
+        values[i] = row["objective"]
+    return values, len(pending)
+
+
+# ---- the optimizer ----------------------------------------------------------------------------
+def _validate(n_particles: int, iterations: int, threads: int, inertia: float, c1: float,
+              c2: float) -> None:
+    for name, value in (("n_particles", n_particles), ("iterations", iterations),
+                        ("threads", threads)):
+        if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
+            raise ConfigError(f"optimize.pso.{name} must be an integer >= 1, got {value!r}")
+    for name, coef in (("inertia", inertia), ("c1", c1), ("c2", c2)):
+        if not np.isfinite(coef) or coef < 0:
+            raise ConfigError(f"optimize.pso.{name} must be a finite number >= 0, got {coef!r}")
+
+
+def run_pso(objective: Objective, space: SearchSpace, n_particles: int = 30,
+            iterations: int = 10, inertia: float = 0.5, c1: float = 2.0, c2: float = 2.0,
+            seed: int = 0, cache: Memo | None = None, threads: int = 1,
+            on_iteration: Callable[[IterationInfo], None] | None = None,
+            boundary: str = "intermediate") -> PSOResult:
+    """Maximise objective over the grid of `space` with global-best PSO.
+
+    Args:
+        objective: Picklable callable rho (5,) -> {"objective": float (maximised), ...other
+            numbers, e.g. success_rate, md, m}; deterministic.
+        space: The discretized search space; particles are snapped to its grid.
+        n_particles: Swarm size.
+        iterations: Swarm evaluations (pyswarms' `iters`).
+        inertia: Inertia weight w.
+        c1: Cognitive (personal best) coefficient.
+        c2: Social (global best) coefficient.
+        seed: Seed of the initial positions and of pyswarms' random coefficients.
+        cache: Memo of evaluations, e.g. a DesignCache; an in-memory memo when None.
+        threads: Worker processes for new evaluations (1: evaluate in this process).
+        on_iteration: Called with an IterationInfo after every iteration.
+        boundary: pyswarms BoundaryHandler strategy for particles leaving the box. The default
+            "intermediate" (halfway between the previous position and the face) found optima
+            in the interior and on the faces best among nearest/reflective/intermediate on
+            quadratics over the paper's grid (30 particles, 10 iterations); pyswarms' own
+            default "periodic" wraps pitch 95 deg to -85 deg, which makes no physical sense.
+
+    Returns:
+        The best design, its value, evaluation counts and the per-iteration history.
+    """
+    _validate(n_particles, iterations, threads, inertia, c1, c2)
+    cache_space = getattr(cache, "space", space)
+    if cache_space != space:
+        raise ConfigError(f"the design cache was opened for another search space "
+                          f"{cache_space.to_config()} than the one optimized {space.to_config()}")
+    from pyswarms.backend import compute_pbest, create_swarm  # lazy: pyswarms imports matplotlib
+    from pyswarms.backend.handlers import BoundaryHandler, VelocityHandler
+    from pyswarms.backend.topology import Star
+
+    start = time.perf_counter()
+    memo: Memo = cache if cache is not None else _MemoryMemo(space)
+    init_seq, swarm_seq = np.random.SeedSequence(seed).spawn(2)
+    rng = np.random.default_rng(init_seq)
+    randomness = _GlobalRandomScope(int(swarm_seq.generate_state(1)[0]))
+    bounds = space.bounds
+    topology = Star()
+    bh = BoundaryHandler(strategy=boundary)
+    vh = VelocityHandler(strategy="unmodified")
+    with randomness.active():
+        swarm = create_swarm(n_particles=n_particles, dimensions=N_DESIGN, bounds=bounds,
+                             options={"c1": c1, "c2": c2, "w": inertia},
+                             init_pos=space.sample(n_particles, rng))
+    swarm.pbest_cost = np.full(n_particles, np.inf)
+    bh.memory = swarm.position
+    vh.memory = swarm.position
+
+    rows: list[dict[str, Any]] = []
+    all_positions = np.zeros((iterations, n_particles, N_DESIGN))
+    all_values = np.zeros((iterations, n_particles))
+    pool = None
+    if threads > 1:
+        pool = ProcessPoolExecutor(max_workers=threads, initializer=_init_worker,
+                                   initargs=(objective, os.getpid()),
+                                   mp_context=multiprocessing.get_context(_START_METHOD))
+    try:
+        for it in range(iterations):
+            t0 = time.perf_counter()
+            swarm.position = space.snap(swarm.position)
+            values, n_new = _evaluate_swarm(swarm.position, space, objective, memo, pool)
+            swarm.current_cost = -values
+            swarm.pbest_pos, swarm.pbest_cost = compute_pbest(swarm)
+            swarm.best_pos, swarm.best_cost = topology.compute_gbest(swarm)
+            best_rho = space.snap(np.asarray(swarm.best_pos))
+            all_positions[it], all_values[it] = swarm.position, values
+            if it < iterations - 1:
+                with randomness.active():
+                    swarm.velocity = topology.compute_velocity(swarm, None, vh, bounds)
+                    swarm.position = topology.compute_position(swarm, bounds, bh)
+            info = IterationInfo(iteration=it, positions=all_positions[it].copy(),
+                                 objectives=values.copy(), best_rho=best_rho,
+                                 best_value=float(-swarm.best_cost), n_new_evaluations=n_new,
+                                 n_cache_hits=n_particles - n_new,
+                                 seconds=time.perf_counter() - t0)
+            row = {"iteration": it, "best_objective": info.best_value,
+                   "mean_objective": float(values.mean()), "n_new_evaluations": n_new,
+                   "n_cache_hits": info.n_cache_hits, "seconds": info.seconds}
+            row.update({f"best_{name}": float(best_rho[j]) for j, name in enumerate(DESIGN_FIELDS)})
+            rows.append(row)
+            if on_iteration is not None:
+                on_iteration(info)
+    finally:
+        if pool is not None:
+            pool.shutdown(wait=True, cancel_futures=True)
+    history = pd.DataFrame(rows)
+    best_record = memo.get(best_rho)
+    assert best_record is not None
+    evaluations = int(history["n_new_evaluations"].sum())
+    visited = np.unique(np.asarray(space.index(all_positions.reshape(-1, N_DESIGN))), axis=0)
+    visited_seconds = np.array([(memo.get(space.value(k)) or {}).get("seconds", np.nan)
+                                for k in visited], dtype=float)
+    return PSOResult(best_rho=best_rho, best_value=float(best_record["objective"]),
+                     best_record=dict(best_record), evaluations=evaluations,
+                     cache_hits=n_particles * iterations - evaluations, history=history,
+                     positions=all_positions, objectives=all_values,
+                     seconds=time.perf_counter() - start, distinct_designs=len(visited),
+                     evaluation_seconds=float(np.nansum(visited_seconds)))
