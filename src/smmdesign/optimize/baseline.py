@@ -1,0 +1,216 @@
+"""Baseline B: design search with the MMC reactive controller as the inner metric.
+
+Design score (paper §6 baseline): for design ρ, arm 0 at B0(ρ) drives to every P_i and arm 1
+at B1(ρ) to every C_i with the MMC controller (smmdesign.optimize.mmc), from its fixed start
+configuration; the score is Σ_i min(μ(q0_i), μ(q1_i)) over the pairs where both arms arrived
+(0 for the others). A design whose shoulders touch the ridge, the ground or each other scores 0.
+Only joint limits constrain the controller (no collision checks), as in the paper.
+
+The search is a bounded local optimizer (scipy Powell or Nelder-Mead) restarted from uniformly
+drawn designs; the design stays continuous (not snapped to the PSO grid).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from scipy.optimize import minimize
+
+from smmdesign.errors import ConfigError, SmmDesignError
+from smmdesign.optimize.mmc import MMCSettings, mmc_reach_many
+from smmdesign.robot.model import Robot
+
+METHODS = ("Powell", "Nelder-Mead")
+_SIMPLEX_STEP = 0.1  # Nelder-Mead initial simplex edge, as a fraction of each bound's width
+
+
+@dataclass(frozen=True)
+class MMCDesignScore:
+    """MMC score of one design on N target pairs.
+
+    Attributes:
+        score: Σ_i min(μ0_i, μ1_i) over pairs where both arms arrived.
+        success_rate: Fraction of pairs where both arms arrived (0-1).
+        per_pair_mu: (N, 2) μ of arm 0 and arm 1 at the reached configuration, 0 where that
+            arm failed (or the design is infeasible).
+        success: (N, 2) bool, arm 0 reached P_i / arm 1 reached C_i.
+        feasible: The shoulder check passed.
+    """
+
+    score: float
+    success_rate: float
+    per_pair_mu: np.ndarray
+    success: np.ndarray
+    feasible: bool = True
+
+
+@dataclass(frozen=True)
+class BaselineResult:
+    """Outcome of baseline_search.
+
+    Attributes:
+        rho: Best design found (5,).
+        objective: Its score.
+        evaluations: Number of score evaluations.
+        history: One dict per evaluation: restart, evaluation (0-based, global), rho (list),
+            score, best (best score so far).
+    """
+
+    rho: np.ndarray
+    objective: float
+    evaluations: int
+    history: list[dict[str, Any]] = field(default_factory=list)
+
+
+def _check_targets(targets: np.ndarray, name: str) -> np.ndarray:
+    arr = np.asarray(targets, dtype=float)
+    if arr.ndim != 3 or arr.shape[1:] != (4, 4) or not np.all(np.isfinite(arr)):
+        raise ConfigError(f"{name} must be finite world poses of shape (N, 4, 4), got "
+                          f"shape {arr.shape}")
+    return arr
+
+
+def mmc_design_score(robot: Robot, rho: np.ndarray, P: np.ndarray, C: np.ndarray,
+                     environment: Any, settings: MMCSettings | None = None,
+                     lazy: bool = False) -> MMCDesignScore:
+    """Score one design with the MMC controller as the inner metric.
+
+    Args:
+        robot: The arm model (both arms).
+        rho: Design (5,): x, y, z [m], pitch, camber [deg].
+        P: Arm 0 targets in the world, (N, 4, 4).
+        C: Arm 1 targets in the world, (N, 4, 4).
+        environment: A smmdesign.environment.Environment (for the shoulder check).
+        settings: Controller settings (defaults when None).
+        lazy: Run arm 1 only for pairs whose arm 0 arrived (same score and success rate,
+            about half the time on hard task sets; skipped arm-1 entries read as failed).
+
+    Returns:
+        The score, success rate and per-pair results.
+    """
+    from smmdesign.design import base_poses, shoulder_feasible  # lazy: design imports environment
+
+    p_world, c_world = _check_targets(P, "P"), _check_targets(C, "C")
+    if p_world.shape != c_world.shape:
+        raise ConfigError(f"P and C must have the same shape, got {p_world.shape} and "
+                          f"{c_world.shape}")
+    n = p_world.shape[0]
+    rho = np.asarray(rho, dtype=float)
+    if not shoulder_feasible(robot, rho, environment):
+        return MMCDesignScore(score=0.0, success_rate=0.0, per_pair_mu=np.zeros((n, 2)),
+                              success=np.zeros((n, 2), dtype=bool), feasible=False)
+    b0_in_world, b1_in_world = base_poses(rho)
+    success = np.zeros((n, 2), dtype=bool)
+    mu = np.zeros((n, 2))
+    todo = np.ones(n, dtype=bool)
+    for arm, (base_in_world, targets) in enumerate(((b0_in_world, p_world),
+                                                    (b1_in_world, c_world))):
+        targets_in_base = np.linalg.inv(base_in_world) @ targets[todo]  # T_base⁻¹ · T_world
+        ok, _, arm_mu = mmc_reach_many(robot, targets_in_base, settings)
+        success[todo, arm] = ok
+        mu[todo, arm] = np.where(ok, arm_mu, 0.0)
+        if lazy:
+            todo = success[:, 0].copy()
+    both = success.all(axis=1)
+    score = float(np.where(both, mu.min(axis=1), 0.0).sum())
+    return MMCDesignScore(score=score, success_rate=float(both.mean()) if n else 0.0,
+                          per_pair_mu=mu, success=success)
+
+
+def mmc_score_function(robot: Robot, P: np.ndarray, C: np.ndarray, environment: Any,
+                       settings: MMCSettings | None = None) -> Callable[[np.ndarray], float]:
+    """The score ρ -> mmc_design_score(..., lazy=True).score, ready for baseline_search."""
+
+    def score_fn(rho: np.ndarray) -> float:
+        return mmc_design_score(robot, rho, P, C, environment, settings, lazy=True).score
+
+    return score_fn
+
+
+class _BudgetExhausted(Exception):
+    """Raised inside the objective to stop a local search at its evaluation budget."""
+
+
+def _check_search_args(lower: np.ndarray, upper: np.ndarray, restarts: int,
+                       max_evals_per_restart: int, method: str) -> None:
+    if lower.ndim != 1 or lower.shape != upper.shape or lower.size == 0:
+        raise ConfigError(f"lower and upper must be 1-D of equal length, got shapes "
+                          f"{lower.shape} and {upper.shape}")
+    if not (np.all(np.isfinite(lower)) and np.all(np.isfinite(upper)) and np.all(lower < upper)):
+        raise ConfigError(f"bounds must be finite with lower < upper, got lower={lower.tolist()}, "
+                          f"upper={upper.tolist()}")
+    for name, value in (("restarts", restarts), ("max_evals_per_restart", max_evals_per_restart)):
+        if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
+            raise ConfigError(f"{name} must be an integer ≥ 1, got {value!r}")
+    if method not in METHODS:
+        raise ConfigError(f"method must be one of {METHODS}, got {method!r}")
+
+
+def _initial_simplex(u0: np.ndarray) -> np.ndarray:
+    """Nelder-Mead start simplex in the unit cube: u0 and one step along each axis (inward)."""
+    steps = np.where(u0 + _SIMPLEX_STEP <= 1.0, _SIMPLEX_STEP, -_SIMPLEX_STEP)
+    return np.vstack([u0, u0 + np.diag(steps)])
+
+
+def baseline_search(score_fn: Callable[[np.ndarray], float], lower: np.ndarray,
+                    upper: np.ndarray, restarts: int = 20, seed: int = 0,
+                    max_evals_per_restart: int = 15, method: str = "Powell") -> BaselineResult:
+    """Maximise a design score with a bounded local optimizer from random restarts.
+
+    Each restart draws its initial design uniformly within the bounds (seeded Generator) and
+    runs scipy.optimize.minimize on −score in coordinates scaled to the unit cube, stopped after
+    max_evals_per_restart score evaluations. The best design over all evaluations is kept.
+
+    Args:
+        score_fn: Design (d,) -> score (finite; larger is better).
+        lower: Lower bounds (d,).
+        upper: Upper bounds (d,).
+        restarts: Number of random initial designs (≥ 1).
+        seed: Seed of the initial designs.
+        max_evals_per_restart: Score evaluations per restart (≥ 1).
+        method: "Powell" or "Nelder-Mead".
+
+    Returns:
+        The best design, its score, the evaluation count and the full history.
+    """
+    lower = np.asarray(lower, dtype=float)
+    upper = np.asarray(upper, dtype=float)
+    _check_search_args(lower, upper, restarts, max_evals_per_restart, method)
+    rng = np.random.default_rng(seed)
+    width = upper - lower
+    history: list[dict[str, Any]] = []
+    best_rho, best_score = lower + 0.5 * width, -np.inf
+
+    for restart in range(restarts):
+        u0 = rng.random(lower.size)
+        used = 0
+
+        def objective(u: np.ndarray, restart: int = restart) -> float:
+            nonlocal used, best_rho, best_score
+            if used >= max_evals_per_restart:
+                raise _BudgetExhausted
+            used += 1
+            rho = lower + np.clip(u, 0.0, 1.0) * width
+            score = float(score_fn(rho.copy()))
+            if not np.isfinite(score):
+                raise SmmDesignError(f"score_fn returned {score!r} at rho={rho.tolist()}; "
+                                     f"scores must be finite")
+            if score > best_score:
+                best_rho, best_score = rho, score
+            history.append({"restart": restart, "evaluation": len(history),
+                            "rho": rho.tolist(), "score": score, "best": best_score})
+            return -score
+
+        options: dict[str, Any] = {"maxfev": max_evals_per_restart}
+        if method == "Nelder-Mead":
+            options["initial_simplex"] = _initial_simplex(u0)
+        try:
+            minimize(objective, u0, method=method, bounds=[(0.0, 1.0)] * lower.size,
+                     options=options)
+        except _BudgetExhausted:
+            pass
+    return BaselineResult(rho=np.asarray(best_rho, dtype=float), objective=float(best_score),
+                          evaluations=len(history), history=history)

@@ -1,0 +1,296 @@
+"""Manipulability-maximising reactive motion controller (MMC) of Haviland & Corke (2020).
+
+The inner metric of baseline B. Each control step solves the QP over x = [q̇ (7); δ (6)]
+
+    min  ½ q̇ᵀ(λI)q̇ + ½ δᵀ(I/e)δ − J_mᵀ q̇
+    s.t. J q̇ + δ = ν,                       (servo with slack)
+         q̇_lo ≤ q̇ ≤ q̇_hi                    (velocity limits ∩ joint-velocity dampers)
+
+and integrates q ← q + q̇·dt. Here J is the base-frame geometric Jacobian of the tool point,
+J_m the manipulability Jacobian (smmdesign.robot.hessian), e = ‖[p_err; θ·a]‖ the current
+spatial error (metres and radians mixed, as in Haviland & Corke) and ν = k·[p_err; θ·a] a
+proportional pose servo. Haviland's servo works in the end-effector frame with the end-effector
+Jacobian; we express both error and Jacobian in the base frame, which is the same QP rotated
+(μ and the isotropic costs are invariant under that rotation).
+
+Joint-velocity damper (Haviland & Corke): with d the distance [rad] of joint i to a limit,
+inside the influence distance d_i the velocity towards that limit is capped at
+g·(d − d_s)/(d_i − d_s), d_s the safety distance. With g·dt < d_i − d_s (checked) an iterate can
+never come closer than d_s to a limit, so the controller never leaves the joint limits.
+Joint limits only: no collision avoidance, as in the paper's baseline. Haviland's ±10 bounds on
+the slack are omitted (the quadratic slack cost keeps δ bounded).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from numbers import Real
+
+import numpy as np
+import qpsolvers
+
+from smmdesign.errors import ConfigError
+from smmdesign.robot.hessian import jacobian_and_hessian_from_links, manipulability_jacobian_from
+from smmdesign.robot.model import N_JOINTS, Robot, manipulability_of
+
+# Start ("ready") configuration: elbow and wrist bent, tool 0.39 m ahead of and 0.41 m above the
+# base, pointing down; inside the xArm7 limits, μ ≈ 0.057.
+READY_Q = (0.0, -0.3, 0.0, 0.9, 0.0, 1.2, 0.0)
+_DIAG = np.arange(N_JOINTS + 6)
+
+
+@dataclass(frozen=True)
+class MMCSettings:
+    """Settings of the MMC controller.
+
+    Attributes:
+        lam: Joint-velocity cost λ (> 0).
+        gain: Proportional servo gain k [1/s] (> 0).
+        dt: Integration step [s] (> 0).
+        max_steps: Iteration cap (≥ 1).
+        pos_tol: Arrival tolerance on the position error [m] (> 0).
+        ang_tol_deg: Arrival tolerance on the orientation error [deg], in (0, 180].
+        influence: Damper influence distance d_i [rad] (> safety).
+        safety: Damper safety distance d_s [rad] (≥ 0).
+        damper_gain: Damper gain g [1/s] (> 0, g·dt < influence − safety).
+        qd_max: Joint speed limit [rad/s] (> 0), the same for every joint.
+        q_start: Start configuration [rad], 7 values within the joint limits.
+        stall_steps: Stop early when the spatial error has not dropped by 0.1 % over this many
+            steps (≥ 0; 0 disables).
+    """
+
+    lam: float = 0.01
+    gain: float = 1.0
+    dt: float = 0.05
+    max_steps: int = 300
+    pos_tol: float = 1e-3
+    ang_tol_deg: float = 1.0
+    influence: float = 0.9
+    safety: float = 0.05
+    damper_gain: float = 1.0
+    qd_max: float = 3.14
+    q_start: tuple[float, ...] = READY_Q
+    stall_steps: int = 30
+
+    def __post_init__(self) -> None:
+        positive = ("lam", "gain", "dt", "pos_tol", "damper_gain", "qd_max")
+        for name in positive:
+            value = getattr(self, name)
+            number = isinstance(value, Real) and not isinstance(value, bool)
+            if not (number and math.isfinite(value) and value > 0):
+                raise ConfigError(f"MMCSettings.{name} must be a finite number > 0, got {value!r}")
+        if not (isinstance(self.max_steps, int) and self.max_steps >= 1):
+            raise ConfigError(
+                f"MMCSettings.max_steps must be an integer ≥ 1, got {self.max_steps!r}")
+        if not (isinstance(self.stall_steps, int) and self.stall_steps >= 0):
+            raise ConfigError(
+                f"MMCSettings.stall_steps must be an integer ≥ 0, got {self.stall_steps!r}")
+        if not (0 < self.ang_tol_deg <= 180):
+            raise ConfigError(
+                f"MMCSettings.ang_tol_deg must be in (0, 180], got {self.ang_tol_deg!r}")
+        if not (0 <= self.safety < self.influence):
+            raise ConfigError(f"MMCSettings needs 0 ≤ safety < influence [rad], got safety="
+                              f"{self.safety!r}, influence={self.influence!r}")
+        if self.damper_gain * self.dt >= self.influence - self.safety:
+            raise ConfigError(f"MMCSettings.damper_gain·dt must be < influence − safety = "
+                              f"{self.influence - self.safety:g} rad, got "
+                              f"{self.damper_gain * self.dt:g}")
+        q0 = np.asarray(self.q_start, dtype=float)
+        if q0.shape != (N_JOINTS,) or not np.all(np.isfinite(q0)):
+            raise ConfigError(f"MMCSettings.q_start must be 7 finite angles [rad], got "
+                              f"{self.q_start!r}")
+        object.__setattr__(self, "q_start", tuple(float(v) for v in q0))  # hashable, exact
+
+
+@dataclass(frozen=True)
+class MMCResult:
+    """Outcome of one reach.
+
+    Attributes:
+        success: Arrived within the tolerances.
+        q: Final configuration [rad], (7,).
+        mu: Manipulability at q.
+        steps: Control steps taken.
+        pos_err: Final position error [m].
+        ang_err: Final orientation error [rad].
+        status: "arrived", "max_steps", "stalled" or "qp_failed".
+    """
+
+    success: bool
+    q: np.ndarray
+    mu: float
+    steps: int
+    pos_err: float
+    ang_err: float
+    status: str = "arrived"
+
+
+def rotation_log(rot: np.ndarray) -> np.ndarray:
+    """Rotation vector θ·a of a rotation matrix (3, 3) -> (3,), θ ∈ [0, π]; robust near 0 and π."""
+    w = np.array([rot[2, 1] - rot[1, 2], rot[0, 2] - rot[2, 0], rot[1, 0] - rot[0, 1]])
+    cos = (np.trace(rot) - 1.0) / 2.0
+    sin = np.linalg.norm(w) / 2.0
+    theta = math.atan2(sin, cos)
+    if theta < 1e-6:
+        return w / 2.0
+    if theta < math.pi - 1e-3:
+        return w * (theta / (2.0 * math.sin(theta)))
+    # near π: a aᵀ = ((R + Rᵀ)/2 − cos θ I) / (1 − cos θ); sign from the skew part
+    aat = ((rot + rot.T) / 2.0 - cos * np.eye(3)) / (1.0 - cos)
+    k = int(np.argmax(np.diag(aat)))
+    axis = aat[:, k] / math.sqrt(max(aat[k, k], 1e-300))
+    if axis @ w < 0:
+        axis = -axis
+    return theta * axis / np.linalg.norm(axis)
+
+
+def pose_error(tool_in_base: np.ndarray, target_in_base: np.ndarray) -> np.ndarray:
+    """Spatial error [p_t − p; log(R_t Rᵀ)] in the base frame, (6,) [m, rad]."""
+    err = np.empty(6)
+    err[:3] = target_in_base[:3, 3] - tool_in_base[:3, 3]
+    err[3:] = rotation_log(target_in_base[:3, :3] @ tool_in_base[:3, :3].T)
+    return err
+
+
+def velocity_bounds(q: np.ndarray, joint_limits: np.ndarray,
+                    settings: MMCSettings) -> tuple[np.ndarray, np.ndarray]:
+    """Joint-velocity bounds [rad/s], (7,) each: speed limits intersected with the dampers."""
+    span = settings.influence - settings.safety
+    d_lo = q - joint_limits[:, 0]
+    d_hi = joint_limits[:, 1] - q
+    damp_lo = np.where(d_lo <= settings.influence,
+                       -settings.damper_gain * (d_lo - settings.safety) / span, -np.inf)
+    damp_hi = np.where(d_hi <= settings.influence,
+                       settings.damper_gain * (d_hi - settings.safety) / span, np.inf)
+    lo = np.minimum(np.maximum(damp_lo, -settings.qd_max), settings.qd_max)
+    hi = np.maximum(np.minimum(damp_hi, settings.qd_max), lo)
+    return lo, hi
+
+
+def solve_mmc_qp(jac: np.ndarray, jm: np.ndarray, nu: np.ndarray, err_norm: float,
+                 qd_lo: np.ndarray, qd_hi: np.ndarray, lam: float) -> np.ndarray | None:
+    """Solve one MMC step QP.
+
+    Args:
+        jac: Base-frame geometric Jacobian (6, 7).
+        jm: Manipulability Jacobian (7,).
+        nu: Desired tool twist in the base frame (6,) [m/s, rad/s].
+        err_norm: Spatial error e (> 0); the slack cost is I/e.
+        qd_lo: Lower joint-velocity bounds (7,) [rad/s].
+        qd_hi: Upper joint-velocity bounds (7,) [rad/s].
+        lam: Joint-velocity cost λ.
+
+    Returns:
+        x = [q̇ (7); δ (6)], or None when quadprog and daqp both fail.
+    """
+    n = jac.shape[1]
+    p_mat = np.zeros((n + 6, n + 6))
+    p_mat[_DIAG[:n], _DIAG[:n]] = lam
+    p_mat[_DIAG[n:n + 6], _DIAG[n:n + 6]] = 1.0 / max(err_norm, 1e-12)
+    c_vec = np.zeros(n + 6)
+    c_vec[:n] = -jm
+    a_eq = np.zeros((6, n + 6))
+    a_eq[:, :n] = jac
+    a_eq[_DIAG[:6], n + _DIAG[:6]] = 1.0
+    g_in = np.zeros((2 * n, n + 6))  # [I 0; −I 0]: q̇ ≤ hi, −q̇ ≤ −lo
+    g_in[_DIAG[:n], _DIAG[:n]] = 1.0
+    g_in[n + _DIAG[:n], _DIAG[:n]] = -1.0
+    h_in = np.concatenate([qd_hi, -qd_lo])
+    for solver in ("quadprog", "daqp"):
+        try:
+            x = qpsolvers.solve_qp(p_mat, c_vec, g_in, h_in, a_eq, nu, solver=solver)
+        except Exception:  # noqa: BLE001 - any solver failure falls through to the next
+            x = None
+        if x is not None and np.all(np.isfinite(x)):
+            return np.asarray(x)
+    return None
+
+
+def _start(robot: Robot, settings: MMCSettings) -> np.ndarray:
+    q0 = np.asarray(settings.q_start, dtype=float)
+    if not robot.within_limits(q0):
+        raise ConfigError(f"MMCSettings.q_start {settings.q_start!r} is outside the joint limits "
+                          f"{robot.joint_limits.tolist()}")
+    return q0
+
+
+def _check_pose(pose: np.ndarray, name: str) -> np.ndarray:
+    pose = np.asarray(pose, dtype=float)
+    if pose.shape[-2:] != (4, 4) or not np.all(np.isfinite(pose)):
+        raise ConfigError(f"{name} must be finite homogeneous 4x4 poses, got shape {pose.shape}")
+    return pose
+
+
+def mmc_reach(robot: Robot, pose_in_base: np.ndarray,
+              settings: MMCSettings | None = None) -> MMCResult:
+    """Drive the arm from settings.q_start towards a target tool pose with the MMC.
+
+    Args:
+        robot: The arm.
+        pose_in_base: Target tool pose in the arm's base frame, (4, 4).
+        settings: Controller settings (defaults when None).
+
+    Returns:
+        The outcome; success when position and orientation errors are within tolerance.
+    """
+    settings = settings or MMCSettings()
+    target = _check_pose(pose_in_base, "pose_in_base")
+    if target.shape != (4, 4):
+        raise ConfigError(f"pose_in_base must be one 4x4 pose, got shape {target.shape}")
+    q = _start(robot, settings).copy()
+    ang_tol = math.radians(settings.ang_tol_deg)
+    best, best_step = math.inf, 0
+    status, steps = "max_steps", 0
+    while True:
+        links = robot.link_poses(q)  # one FK per step; J, H and the tool pose derive from it
+        err = pose_error(robot.tool_pose(links), target)
+        pos_err, ang_err = float(np.linalg.norm(err[:3])), float(np.linalg.norm(err[3:]))
+        e = float(np.linalg.norm(err))
+        jac, hess = jacobian_and_hessian_from_links(robot, links)
+        if pos_err <= settings.pos_tol and ang_err <= ang_tol:
+            status = "arrived"
+            break
+        if steps >= settings.max_steps:
+            break
+        if e < best * (1.0 - 1e-3):
+            best, best_step = e, steps
+        elif settings.stall_steps and steps - best_step >= settings.stall_steps:
+            status = "stalled"
+            break
+        jm = manipulability_jacobian_from(jac, hess)
+        qd_lo, qd_hi = velocity_bounds(q, robot.joint_limits, settings)
+        x = solve_mmc_qp(jac, jm, settings.gain * err, e, qd_lo, qd_hi, settings.lam)
+        if x is None:
+            status = "qp_failed"
+            break
+        q = q + x[:N_JOINTS] * settings.dt
+        steps += 1
+    return MMCResult(success=status == "arrived", q=q, mu=float(manipulability_of(jac)),
+                     steps=steps, pos_err=pos_err, ang_err=ang_err, status=status)
+
+
+def mmc_reach_many(robot: Robot, poses_in_base: np.ndarray,
+                   settings: MMCSettings | None = None
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Run mmc_reach for every target (one QP per step cannot be batched across targets).
+
+    Args:
+        robot: The arm.
+        poses_in_base: Target tool poses in the base frame, (N, 4, 4).
+        settings: Controller settings (defaults when None).
+
+    Returns:
+        success (N,) bool, final configurations q (N, 7) [rad], manipulability mu (N,).
+    """
+    poses = _check_pose(poses_in_base, "poses_in_base")
+    if poses.ndim != 3:
+        raise ConfigError(f"poses_in_base must have shape (N, 4, 4), got {poses.shape}")
+    n = poses.shape[0]
+    success = np.zeros(n, dtype=bool)
+    q = np.zeros((n, N_JOINTS))
+    mu = np.zeros(n)
+    for i in range(n):
+        res = mmc_reach(robot, poses[i], settings)
+        success[i], q[i], mu[i] = res.success, res.q, res.mu
+    return success, q, mu
