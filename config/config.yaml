@@ -1,0 +1,77 @@
+# smmdesign study: the paper's experiment (Guri & Kantor; DESIGN.md section 6).
+# Every key is optional: a missing key takes the default of
+# workflow/schemas/config.schema.yaml, which is also where each key is described.
+# Lengths in metres; angles in degrees where the key ends in _deg, else radians.
+
+robot:
+  urdf: null                      # URDF of the arm; null = the package's xArm7 (capsule collisions)
+  tool_offset: [0.0, 0.0, 0.0]    # tool point in the flange (link 7) frame [m]
+
+environment:
+  ground: true                    # the ground plane z = 0 is an obstacle
+  ridge:                          # canopy: semi-elliptic cylinder along y, standing on the ground
+    center: [1.0, 0.0, 0.0]       # centre of its footprint [m]
+    height: 0.8                   # h, plant height = semi-major axis [m]
+    width: 0.6                    # w, full width at the ground [m]
+    length: 0.6                   # l, extent along y, y in [-l/2, l/2] around the centre [m]
+  obstacles: []                   # extra obstacles: {type: box, center: [..], half_extents: [..],
+                                  #   rpy_deg: [..]} or {type: halfspace, normal: [..], offset: d}
+
+tasks:
+  n_pairs: 20                     # pepper pairs (P_i grasp, C_i cut) per task set
+  n_heldout: 10                   # held-out task sets heldout_00 .. heldout_09
+  seed: 0                         # base seed: set i (train 0, heldout_k 1+k) uses seed*1000+i
+  sigma1: 0.35                    # std of delta_1, tilt about x [rad]
+  sigma2: 0.5                     # std of delta_2, tilt about y [rad]
+  peduncle_offset: 0.12           # d: C_i = P_i * Ty(d) [m]
+
+smm:
+  step_deg: 0.5                   # uniform q7 sweep step of the self-motion manifolds [deg]
+  max_gap_rad: 0.02               # adaptive refinement: max joint-space gap between samples [rad]
+
+design:
+  space:                          # the discretized search space (paper's Table of the grid)
+    x: {min: -0.05, max: 0.70, step: 0.025}        # forward offset [m]
+    y: {min: 0.20, max: 0.50, step: 0.025}         # half shoulder width [m]
+    z: {min: 0.20, max: 1.00, step: 0.025}         # shoulder height [m]
+    pitch_deg: {min: -90.0, max: 90.0, step: 5.0}  # pitch theta [deg]
+    camber_deg: {min: -90.0, max: 90.0, step: 5.0} # mirrored camber xi [deg]
+  expert:                         # the human expert's design E
+    x: 0.175                      # [m]
+    y: 0.35                       # [m]
+    z: 0.4                        # [m]
+    pitch_deg: 0.0                # [deg]
+    camber_deg: 0.0               # [deg]
+
+optimizer:
+  metrics: [MD, M]                # one PSO run per task metric (MD density, M maximum)
+  pso:                            # pyswarms GlobalBestPSO, positions snapped to the grid
+    n_particles: 30               # swarm size (not given by the paper)
+    iterations: 10                # PSO iterations
+    inertia: 0.5                  # inertia weight w
+    c1: 2.0                       # cognitive coefficient
+    c2: 2.0                       # social coefficient
+    seed: 0                       # seed of the swarm
+
+baseline:                         # B: Haviland & Corke (2020) controller inside a local search
+  restarts: 20                    # N random initial designs
+  max_evals_per_restart: 15       # design evaluations per restart (20 x 15 = one PSO run)
+  seed: 0                         # seed of the initial designs
+  method: Powell                  # scipy local optimizer per restart (Powell or Nelder-Mead)
+  controller:                     # keys are the fields of smmdesign.optimize.mmc.MMCSettings
+    lam: 0.01                     # lambda, weight of joint velocities in the QP
+    gain: 1.0                     # proportional pose-servo gain [1/s]
+    dt: 0.05                      # control period [s]
+    max_steps: 300                # iteration cap per target
+    pos_tol: 0.001                # arrival tolerance, position [m]
+    ang_tol_deg: 1.0              # arrival tolerance, orientation [deg]
+    influence: 0.9                # joint-limit damper influence distance [rad]
+    safety: 0.05                  # joint-limit damper safety distance [rad]
+    damper_gain: 1.0              # joint-limit damper gain [1/s]
+    qd_max: 3.14                  # joint speed bound [rad/s]
+    q_start: [0.0, -0.3, 0.0, 0.9, 0.0, 1.2, 0.0]  # start configuration [rad]
+    stall_steps: 30               # stop when the error stalls this many steps (0 = never)
+
+render:
+  width: 800                      # picture width [px]
+  height: 600                     # picture height [px]

@@ -1,0 +1,30 @@
+# Run the study on a SLURM cluster through snakemake-executor-plugin-slurm:
+#   pip install snakemake-executor-plugin-slurm
+#   snakemake --profile profiles/slurm                 # the paper's study
+#   snakemake --profile profiles/slurm -n              # dry run: what would be submitted
+# Every rule becomes one sbatch job; Snakemake itself stays on the login node (use tmux/screen).
+executor: slurm
+jobs: 60                         # jobs queued or running at once
+latency-wait: 60                 # seconds to wait for outputs on a shared file system
+rerun-incomplete: true           # redo jobs whose outputs an interrupted run left incomplete
+retries: 1                       # resubmit a failed job once (e.g. preempted nodes)
+printshellcmds: true
+
+default-resources:
+  # slurm_account: "my_account"  # uncomment when your cluster requires an account
+  # slurm_partition: "cpu"       # uncomment to pick a partition (else the cluster default)
+  runtime: 30                    # wall time per job [min]
+  mem_mb: 4000                   # memory per job [MB]
+
+set-threads:
+  optimize: 20                   # PSO evaluates particles in parallel: the paper used 20 cores
+
+set-resources:
+  optimize:
+    runtime: 1440                # one PSO run took up to 24 h in the paper
+    mem_mb: 16000
+  baseline:
+    runtime: 1440
+  smm:
+    runtime: 120                 # one design on one task set, recording the SMM cache
+    mem_mb: 8000

@@ -1,0 +1,217 @@
+"""The study configuration: load, fill defaults and validate (JSON schema + semantic checks).
+
+The schema, ``smmdesign/schemas/config.schema.yaml``, is the single description of every key
+(its `description` and `default`); the workflow validates against the same file through the
+symlink ``workflow/schemas/config.schema.yaml``. Every error is a `ConfigError` whose message
+names the field path, the offending value and what is allowed.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+import math
+from collections.abc import Iterator, Mapping
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+import yaml
+from jsonschema import Draft202012Validator, validators
+
+from smmdesign.errors import ConfigError
+
+DESIGN_KEYS = ("x", "y", "z", "pitch_deg", "camber_deg")  # order of rho
+
+
+def schema_path() -> Path:
+    """Path of the package's config schema (YAML)."""
+    return Path(str(resources.files("smmdesign") / "schemas" / "config.schema.yaml"))
+
+
+def load_schema(path: str | Path | None = None) -> dict[str, Any]:
+    """Read the config schema, the package's own when `path` is None."""
+    with open(path if path is not None else schema_path()) as fh:
+        return yaml.safe_load(fh)
+
+
+def _with_defaults(validator_class: type) -> type:
+    """A validator class that fills `default` values (deep copies) before validating."""
+    validate_properties = validator_class.VALIDATORS["properties"]
+
+    def set_defaults(validator: Any, properties: Mapping[str, Any], instance: Any,
+                     schema: Mapping[str, Any]) -> Iterator[jsonschema.ValidationError]:
+        if isinstance(instance, dict):
+            for name, sub in properties.items():
+                if isinstance(sub, dict) and "default" in sub and name not in instance:
+                    instance[name] = copy.deepcopy(sub["default"])
+        yield from validate_properties(validator, properties, instance, schema)
+
+    return validators.extend(validator_class, {"properties": set_defaults})
+
+
+_DefaultingValidator = _with_defaults(Draft202012Validator)
+
+
+def _field(path: Any) -> str:
+    parts = [f"[{p}]" if isinstance(p, int) else str(p) for p in path]
+    return ".".join(parts).replace(".[", "[") or "<root>"
+
+
+def _describe(error: jsonschema.ValidationError) -> str:
+    """Turn a schema error into 'field: value: what is allowed'."""
+    kw, bound, sub = error.validator, error.validator_value, error.schema
+    field = _field(error.absolute_path)
+    allowed = {
+        "minimum": f"a value >= {bound}",
+        "maximum": f"a value <= {bound}",
+        "exclusiveMinimum": f"a value > {bound}",
+        "exclusiveMaximum": f"a value < {bound}",
+        "type": f"a value of type {bound}",
+        "enum": f"one of {bound}",
+        "const": f"{bound!r}",
+        "minItems": f"at least {bound} items",
+        "maxItems": f"at most {bound} items",
+        "uniqueItems": "items without repetition",
+        "required": f"the keys {bound}",
+        "not": "no keys of another obstacle type",
+    }.get(str(kw))
+    if kw == "additionalProperties" and isinstance(error.instance, dict):
+        known = sorted(sub.get("properties", {}))
+        unknown = sorted(set(error.instance) - set(known))
+        return (f"config field {field!r}: unknown key(s) {unknown}; allowed keys: {known}")
+    if allowed is None:
+        allowed = error.message
+    desc = sub.get("description") if isinstance(sub, dict) else None
+    hint = f" ({' '.join(str(desc).split())})" if desc else ""
+    return f"config field {field!r}: got {error.instance!r}; expected {allowed}{hint}"
+
+
+def _schema_errors(cfg: dict[str, Any], schema: dict[str, Any]) -> list[str]:
+    validator = _DefaultingValidator(schema)
+    errors = sorted(validator.iter_errors(cfg), key=lambda e: (list(e.absolute_path), e.message))
+    # oneOf (obstacles) reports its alternatives in `context`: show the closest one.
+    out = []
+    for err in errors:
+        if err.context:
+            err = jsonschema.exceptions.best_match(err.context)
+        out.append(_describe(err))
+    return out
+
+
+def _semantic_errors(cfg: dict[str, Any]) -> list[str]:
+    """Checks a JSON schema cannot express: grid ranges, files, cross-field limits."""
+    out: list[str] = []
+    space = cfg["design"]["space"]
+    for key in DESIGN_KEYS:
+        axis = space[key]
+        lo, hi, step = float(axis["min"]), float(axis["max"]), float(axis["step"])
+        if not lo < hi:
+            out.append(f"config field 'design.space.{key}': min {lo} >= max {hi}; "
+                       "expected min < max")
+            continue
+        n = (hi - lo) / step
+        if abs(n - round(n)) > 1e-6 * max(1.0, n):
+            out.append(f"config field 'design.space.{key}.step': {step} does not divide the "
+                       f"range [{lo}, {hi}] (width {hi - lo:g}); expected a step with "
+                       "(max - min) / step an integer")
+    for key, vec in (("robot.tool_offset", cfg["robot"]["tool_offset"]),
+                     ("environment.ridge.center", cfg["environment"]["ridge"]["center"])):
+        if not all(math.isfinite(float(v)) for v in vec):
+            out.append(f"config field {key!r}: got {vec!r}; expected a finite 3-vector [m]")
+    urdf = cfg["robot"]["urdf"]
+    if urdf is not None:
+        path = Path(urdf)
+        if not path.is_file():
+            out.append(f"config field 'robot.urdf': {urdf!r} is not a readable file; expected "
+                       "the path of a URDF file or null for the package's xArm7")
+        else:
+            try:
+                head = path.read_bytes()
+            except OSError as exc:
+                out.append(f"config field 'robot.urdf': cannot read {urdf!r} ({exc})")
+            else:
+                if b"<robot" not in head:
+                    out.append(f"config field 'robot.urdf': {urdf!r} is not a URDF (no <robot> "
+                               "element); expected a URDF file or null")
+    ctrl = cfg["baseline"]["controller"]
+    if not ctrl["safety"] < ctrl["influence"]:
+        out.append(f"config field 'baseline.controller.safety': {ctrl['safety']} is not below "
+                   f"influence {ctrl['influence']}; expected safety < influence [rad]")
+    elif not ctrl["damper_gain"] * ctrl["dt"] < ctrl["influence"] - ctrl["safety"]:
+        out.append(f"config field 'baseline.controller.damper_gain': {ctrl['damper_gain']} * dt "
+                   f"{ctrl['dt']} is not below influence - safety = "
+                   f"{ctrl['influence'] - ctrl['safety']:g}; expected a smaller gain or period")
+    return out
+
+
+def validate_config(cfg: dict[str, Any] | None,
+                    schema: str | Path | dict[str, Any] | None = None) -> dict[str, Any]:
+    """Fill defaults into `cfg` in place and validate it.
+
+    Args:
+        cfg: The parsed config (e.g. Snakemake's `config`); None counts as empty.
+        schema: Schema path or dict; the package's schema when None.
+
+    Returns:
+        The same dict, completed with every default.
+
+    Raises:
+        ConfigError: Listing every problem, each with field path, value and what is allowed.
+    """
+    if cfg is None:
+        cfg = {}
+    if not isinstance(cfg, dict):
+        raise ConfigError(f"config: got {type(cfg).__name__} {cfg!r}; expected a mapping")
+    sch = schema if isinstance(schema, dict) else load_schema(schema)
+    problems = _schema_errors(cfg, sch)
+    if not problems:
+        problems = _semantic_errors(cfg)
+    if problems:
+        raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
+    return cfg
+
+
+def load_config(path: str | Path | None = None) -> dict[str, Any]:
+    """Read a YAML config file (or nothing: all defaults), fill defaults and validate it.
+
+    Raises:
+        ConfigError: When the file is missing, not YAML or not valid.
+    """
+    if path is None:
+        return validate_config({})
+    try:
+        with open(path) as fh:
+            data = yaml.safe_load(fh)
+    except OSError as exc:
+        raise ConfigError(f"config file {str(path)!r} cannot be read: {exc}") from exc
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"config file {str(path)!r} is not valid YAML: {exc}") from exc
+    try:
+        return validate_config(data)
+    except ConfigError as exc:
+        raise ConfigError(f"{path}: {exc}") from None
+
+
+def default_config() -> dict[str, Any]:
+    """Every key at its default: the paper's study."""
+    return validate_config({})
+
+
+def config_hash(cfg: Mapping[str, Any], sections: tuple[str, ...] | None = None) -> str:
+    """A short stable hash of the config (or of some top-level sections), for artifact attrs."""
+    part = {k: cfg[k] for k in sorted(cfg) if sections is None or k in sections}
+    blob = json.dumps(part, sort_keys=True, default=str).encode()
+    return hashlib.sha256(blob).hexdigest()[:16]
+
+
+def design_from_mapping(values: Mapping[str, float]) -> tuple[float, float, float, float, float]:
+    """rho as a tuple (x, y, z [m], pitch_deg, camber_deg) from a mapping with DESIGN_KEYS."""
+    missing = [k for k in DESIGN_KEYS if k not in values]
+    if missing:
+        raise ConfigError(f"design {dict(values)!r}: missing keys {missing}; "
+                          f"expected {list(DESIGN_KEYS)}")
+    x, y, z, p, c = (float(values[k]) for k in DESIGN_KEYS)
+    return x, y, z, p, c

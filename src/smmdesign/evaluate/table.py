@@ -1,0 +1,87 @@
+"""`results/evaluation/table.md`: the paper's Table 1 from the metrics table and the designs."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+
+import pandas as pd
+
+from smmdesign.design import DESIGN_FIELDS
+from smmdesign.io import atomic_path
+
+
+def summarize(metrics: pd.DataFrame) -> pd.DataFrame:
+    """Per method: MD and SR on train, and mean/std over the held-out sets.
+
+    Returns:
+        Index method (in the metrics' order); columns md_train, sr_train, m_train, md_heldout,
+        sr_heldout, m_heldout, md_heldout_std, sr_heldout_std, n_heldout (SR as fractions).
+    """
+    rows = {}
+    for method, group in metrics.groupby("method", sort=False):
+        train = group[group["split"] == "train"]
+        held = group[group["split"] == "heldout"]
+        row = {
+            "md_train": float(train["md"].mean()) if len(train) else float("nan"),
+            "sr_train": float(train["success_rate"].mean()) if len(train) else float("nan"),
+            "m_train": float(train["m"].mean()) if len(train) else float("nan"),
+            "md_heldout": float(held["md"].mean()) if len(held) else float("nan"),
+            "sr_heldout": float(held["success_rate"].mean()) if len(held) else float("nan"),
+            "m_heldout": float(held["m"].mean()) if len(held) else float("nan"),
+            "md_heldout_std": float(held["md"].std(ddof=1)) if len(held) > 1 else float("nan"),
+            "sr_heldout_std": (float(held["success_rate"].std(ddof=1)) if len(held) > 1
+                               else float("nan")),
+            "n_heldout": int(len(held)),
+        }
+        rows[method] = row
+    return pd.DataFrame.from_dict(rows, orient="index")
+
+
+def _num(value: float, fmt: str) -> str:
+    return "–" if pd.isna(value) else format(value, fmt)
+
+
+def _rho_text(rho: Mapping[str, float]) -> str:
+    return "(" + ", ".join(f"{float(rho[k]):g}" for k in DESIGN_FIELDS) + ")"
+
+
+def paper_table(metrics: pd.DataFrame, designs: Mapping[str, Mapping[str, float]]) -> str:
+    """Markdown in the layout of the paper's Table 1.
+
+    Args:
+        metrics: The metrics table (METRIC_COLUMNS).
+        designs: method -> rho mapping {x, y, z [m], pitch_deg, camber_deg [deg]}.
+
+    Returns:
+        A Markdown table: method, rho*, (MD, SR) on the training set, (MD*, SR*) averaged over
+        the held-out sets (SR in percent), plus the held-out standard deviations.
+    """
+    summary = summarize(metrics)
+    n_held = int(summary["n_heldout"].max()) if len(summary) else 0
+    lines = [
+        "| Method | Optimal solution ρ* (x, y, z, pitch, camber) | (MD, SR) | (MD*, SR*) "
+        "| std (MD*, SR*) |",
+        "|---|---|---|---|---|",
+    ]
+    for method, row in summary.iterrows():
+        rho = _rho_text(designs[method]) if method in designs else "–"
+        lines.append(
+            f"| {method} | {rho} | ({_num(row.md_train, '.4f')}, "
+            f"{_num(100 * row.sr_train, '.1f')}) | ({_num(row.md_heldout, '.4f')}, "
+            f"{_num(100 * row.sr_heldout, '.1f')}) | ({_num(row.md_heldout_std, '.4f')}, "
+            f"{_num(100 * row.sr_heldout_std, '.1f')}) |")
+    lines += [
+        "",
+        "MD: mean over target pairs of min(MD_P, MD_C), the manipulability density of the two "
+        "arms' feasible self-motion sets; SR: success rate [%] (both targets of a pair "
+        f"reachable). Starred: mean over the {n_held} held-out task sets. ρ*: x, y, z [m], "
+        "pitch and camber [deg].",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def write_table(path: str | Path, text: str) -> None:
+    """Write the Markdown table atomically."""
+    with atomic_path(path) as tmp:
+        tmp.write_text(text)

@@ -1,0 +1,159 @@
+"""Config loading and validation: defaults, the shipped configs, and bad inputs."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from smmdesign.config import (
+    config_hash,
+    default_config,
+    load_config,
+    load_schema,
+    schema_path,
+    validate_config,
+)
+from smmdesign.errors import ConfigError
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_config_yaml_equals_schema_defaults() -> None:
+    assert load_config(ROOT / "config/config.yaml") == default_config()
+
+
+def test_paper_defaults() -> None:
+    cfg = default_config()
+    assert cfg["design"]["space"]["x"] == {"min": -0.05, "max": 0.70, "step": 0.025}
+    assert cfg["design"]["expert"] == {"x": 0.175, "y": 0.35, "z": 0.4, "pitch_deg": 0.0,
+                                       "camber_deg": 0.0}
+    assert cfg["optimizer"]["pso"]["inertia"] == 0.5
+    assert cfg["tasks"]["n_pairs"] == 20 and cfg["tasks"]["n_heldout"] == 10
+
+
+def test_test_config_is_small_and_valid() -> None:
+    cfg = load_config(ROOT / "config/test.yaml")
+    assert cfg["tasks"]["n_heldout"] == 2 and cfg["optimizer"]["pso"]["n_particles"] == 4
+    assert cfg["environment"] == default_config()["environment"]  # untouched keys: defaults
+
+
+def test_workflow_schema_is_the_package_schema() -> None:
+    link = ROOT / "workflow/schemas/config.schema.yaml"
+    assert link.is_symlink()
+    assert link.resolve() == schema_path().resolve()
+
+
+def _walk(schema: dict, path: str = "") -> list[str]:
+    """Property paths lacking a description or a default."""
+    missing = []
+    for name, sub in schema.get("properties", {}).items():
+        where = f"{path}.{name}".lstrip(".")
+        if "description" not in sub or ("default" not in sub and "$ref" not in sub):
+            missing.append(where)
+        if "default" not in sub:
+            missing.append(where + " (default)")
+        missing += _walk(sub, where)
+    return missing
+
+
+def test_every_key_has_description_and_default() -> None:
+    schema = load_schema()
+    missing = [m for m in _walk(schema) if not m.startswith("environment.obstacles")]
+    assert missing == []
+
+
+def test_snakemake_validate_accepts_the_shipped_config() -> None:
+    from snakemake.utils import validate
+
+    cfg = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    validate(cfg, schema=str(schema_path()))  # same schema, Snakemake's own validator
+
+
+def test_obstacles_accepted_by_the_environment() -> None:
+    from smmdesign.environment import Environment
+
+    cfg = validate_config({"environment": {"obstacles": [
+        {"type": "box", "center": [0.5, 0, 0.2], "half_extents": [0.1, 0.1, 0.1],
+         "rpy_deg": [0, 0, 30]},
+        {"type": "halfspace", "normal": [0, 0, 1], "offset": -0.5}]}})
+    env = Environment.from_config(cfg["environment"])
+    assert len(env.obstacles) == 2
+
+
+def test_defaults_are_copies() -> None:
+    a, b = default_config(), default_config()
+    a["robot"]["tool_offset"][0] = 9.0
+    assert b["robot"]["tool_offset"][0] == 0.0
+    assert default_config()["robot"]["tool_offset"][0] == 0.0
+
+
+def test_config_hash_changes_with_content() -> None:
+    a, b = default_config(), default_config()
+    assert config_hash(a) == config_hash(b)
+    b["smm"]["step_deg"] = 1.0
+    assert config_hash(a) != config_hash(b)
+    assert config_hash(a, ("tasks",)) == config_hash(b, ("tasks",))
+
+
+BAD = [
+    ({"robots": {}}, "unknown key(s) ['robots']"),
+    ({"optimizer": {"pso": {"n_particles": 0}}}, "'optimizer.pso.n_particles': got 0"),
+    ({"optimizer": {"pso": {"iterations": 2.5}}}, "'optimizer.pso.iterations': got 2.5"),
+    ({"design": {"space": {"x": {"min": 0.0, "max": 0.7, "step": 0.3}}}},
+     "'design.space.x.step': 0.3 does not divide"),
+    ({"design": {"space": {"y": {"min": 0.5, "max": 0.2, "step": 0.025}}}},
+     "'design.space.y': min 0.5 >= max 0.2"),
+    ({"design": {"space": {"z": {"min": 0.2, "max": 1.0, "step": -0.1}}}},
+     "'design.space.z.step': got -0.1; expected a value > 0"),
+    ({"design": {"space": {"z": {"min": 0.2, "max": 1.0}}}}, "'design.space.z'"),
+    ({"robot": {"tool_offset": [0.0, 0.1]}}, "'robot.tool_offset': got [0.0, 0.1]"),
+    ({"robot": {"tool_offset": [0.0, "a", 0.0]}}, "'robot.tool_offset[1]': got 'a'"),
+    ({"robot": {"urdf": "/nonexistent/arm.urdf"}}, "is not a readable file"),
+    ({"environment": {"ridge": {"height": 0}}}, "'environment.ridge.height': got 0"),
+    ({"environment": {"ridge": {"width": -0.6}}}, "'environment.ridge.width': got -0.6"),
+    ({"environment": {"obstacles": [{"type": "cone", "center": [0, 0, 0]}]}},
+     "'environment.obstacles[0].type': got 'cone'"),
+    ({"environment": {"obstacles": [{"type": "box", "center": [0, 0, 0]}]}},
+     "the keys ['center', 'half_extents']"),
+    ({"environment": {"obstacles": [{"type": "box", "center": [0, 0, 0],
+                                     "half_extents": [0.1, 0.0, 0.1]}]}},
+     "'environment.obstacles[0].half_extents[1]': got 0.0"),
+    ({"environment": {"obstacles": [{"type": "halfspace", "normal": [0, 0, 1], "offset": 0,
+                                     "center": [0, 0, 0]}]}},
+     "expected no keys of another obstacle type"),
+    ({"tasks": {"n_heldout": 101}}, "'tasks.n_heldout': got 101; expected a value <= 100"),
+    ({"tasks": {"sigma1": -0.1}}, "'tasks.sigma1': got -0.1"),
+    ({"smm": {"step_deg": 0}}, "'smm.step_deg': got 0; expected a value > 0"),
+    ({"optimizer": {"metrics": ["MD", "X"]}}, "'optimizer.metrics[1]': got 'X'"),
+    ({"baseline": {"controller": {"safety": 1.0}}}, "'baseline.controller.safety': 1.0"),
+    ({"baseline": {"method": "BFGS"}}, "'baseline.method': got 'BFGS'"),
+    ({"render": {"width": 8}}, "'render.width': got 8; expected a value >= 16"),
+]
+
+
+@pytest.mark.parametrize(("cfg", "message"), BAD, ids=[m for _, m in BAD])
+def test_bad_config_is_refused(cfg: dict, message: str) -> None:
+    with pytest.raises(ConfigError) as info:
+        validate_config(cfg)
+    assert message in str(info.value)
+
+
+def test_non_urdf_file_is_refused(tmp_path: Path) -> None:
+    fake = tmp_path / "arm.urdf"
+    fake.write_text("<html>not a robot</html>")
+    with pytest.raises(ConfigError, match=r"'robot.urdf'.*is not a URDF"):
+        validate_config({"robot": {"urdf": str(fake)}})
+
+
+def test_missing_and_broken_files(tmp_path: Path) -> None:
+    with pytest.raises(ConfigError, match="cannot be read"):
+        load_config(tmp_path / "nope.yaml")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("tasks: [unclosed\n")
+    with pytest.raises(ConfigError, match="not valid YAML"):
+        load_config(bad)
+    bad.write_text("- 1\n- 2\n")
+    with pytest.raises(ConfigError, match="expected a mapping"):
+        load_config(bad)

@@ -1,0 +1,117 @@
+"""metrics.csv and table.md: rows, ranges, ordering and the Table 1 averages."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from smmdesign import study
+from smmdesign.design import write_design_json
+from smmdesign.errors import ArtifactError
+from smmdesign.evaluate import (
+    METRIC_COLUMNS,
+    metrics_frame,
+    paper_table,
+    read_metrics_csv,
+    split_of,
+    summarize,
+    write_metrics_csv,
+)
+from smmdesign.io import write_json
+
+TASKSETS = ["train", "heldout_00", "heldout_01", "heldout_02"]
+
+
+def fake_summaries(seed: int = 0) -> list[dict]:
+    rng = np.random.default_rng(seed)
+    out = []
+    for method in ("B", "E", "M", "MD"):  # deliberately not in the paper's order
+        for ts in TASKSETS:
+            out.append({"method": method, "taskset": ts, "n_targets": 20,
+                        "success_rate": float(rng.integers(0, 21)) / 20,
+                        "md": float(rng.uniform(0, 0.05)), "m": float(rng.uniform(0, 0.1))})
+    return out
+
+
+def test_split_of() -> None:
+    assert split_of("train") == "train" and split_of("heldout_07") == "heldout"
+    with pytest.raises(ArtifactError, match="neither"):
+        split_of("test")
+
+
+def test_metrics_frame_order_and_columns() -> None:
+    frame = metrics_frame(fake_summaries())
+    assert tuple(frame.columns) == METRIC_COLUMNS
+    assert list(frame["method"].unique()) == ["MD", "M", "E", "B"]
+    assert list(frame["taskset"][:4]) == TASKSETS  # train first
+    assert set(frame["split"]) == {"train", "heldout"}
+
+
+def test_csv_roundtrip(tmp_path: Path) -> None:
+    frame = metrics_frame(fake_summaries())
+    write_metrics_csv(frame, tmp_path / "metrics.csv")
+    back = read_metrics_csv(tmp_path / "metrics.csv")
+    pd.testing.assert_frame_equal(back, frame, check_dtype=False)
+
+
+@pytest.mark.parametrize(("column", "value", "message"), [
+    ("success_rate", 1.5, "success_rate must lie in"),
+    ("md", float("nan"), "column md must hold finite"),
+    ("m", -1.0, "column m must hold finite numbers >= 0"),
+])
+def test_bad_rows_are_refused(column: str, value: float, message: str) -> None:
+    rows = fake_summaries()
+    rows[3][column] = value
+    with pytest.raises(ArtifactError, match=message):
+        metrics_frame(rows)
+
+
+def test_duplicates_and_missing_columns(tmp_path: Path) -> None:
+    rows = fake_summaries()
+    with pytest.raises(ArtifactError, match="duplicate"):
+        metrics_frame(rows + rows[:1])
+    pd.DataFrame({"method": ["MD"]}).to_csv(tmp_path / "bad.csv", index=False)
+    with pytest.raises(ArtifactError, match="missing columns"):
+        read_metrics_csv(tmp_path / "bad.csv")
+
+
+def test_summary_and_table_match_hand_averages() -> None:
+    rows = fake_summaries()
+    frame = metrics_frame(rows)
+    held = [r for r in rows if r["method"] == "E" and r["taskset"] != "train"]
+    train = next(r for r in rows if r["method"] == "E" and r["taskset"] == "train")
+    s = summarize(frame).loc["E"]
+    assert s.md_heldout == pytest.approx(np.mean([r["md"] for r in held]))
+    assert s.sr_heldout == pytest.approx(np.mean([r["success_rate"] for r in held]))
+    assert s.sr_heldout_std == pytest.approx(np.std([r["success_rate"] for r in held], ddof=1))
+    assert s.md_train == pytest.approx(train["md"]) and s.n_heldout == 3
+    designs = {"E": {"x": 0.175, "y": 0.35, "z": 0.4, "pitch_deg": 0.0, "camber_deg": 0.0}}
+    text = paper_table(frame, designs)
+    e_line = next(line for line in text.splitlines() if line.startswith("| E |"))
+    assert "(0.175, 0.35, 0.4, 0, 0)" in e_line
+    assert f"({train['md']:.4f}, {100 * train['success_rate']:.1f})" in e_line
+    assert f"({s.md_heldout:.4f}, {100 * s.sr_heldout:.1f})" in e_line
+    assert text.splitlines()[0].startswith("| Method | Optimal solution ρ*")
+    assert "| B | – |" in text  # no design given: a dash, not a crash
+
+
+def test_study_metrics_rule(tmp_path: Path) -> None:
+    """The metrics rule's function on tiny inputs: CSV columns/ranges and the table."""
+    rows = fake_summaries()
+    designs, summaries = [], []
+    for r in rows:
+        p = tmp_path / "evaluation" / r["method"] / f"{r['taskset']}.json"
+        write_json(p, r)
+        summaries.append(p)
+    for k, method in enumerate(("MD", "M", "E", "B")):
+        p = tmp_path / "designs" / f"{method}.json"
+        write_design_json(p, method, np.array([0.1 * k, 0.3, 0.5, 5.0 * k, -5.0]), 0.01, 3, 1.0)
+        designs.append(p)
+    study.metrics(designs, summaries, tmp_path / "metrics.csv", tmp_path / "table.md")
+    frame = read_metrics_csv(tmp_path / "metrics.csv")
+    assert len(frame) == 16 and frame["success_rate"].between(0, 1).all()
+    table = (tmp_path / "table.md").read_text()
+    assert "| B | (0.3, 0.3, 0.5, 15, -5) |" in table

@@ -1,0 +1,262 @@
+"""The Snakemake workflow: dry runs, lint, the SLURM profile, bad configs, and the tiny study."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import h5py
+import matplotlib.image as mpimg
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+TINY_TASKSETS = ["train", "heldout_00", "heldout_01"]
+METHODS = ["MD", "M", "E", "B"]
+
+
+def _copy_workflow(dest: Path) -> Path:
+    """A copy of the workflow files (not results/) so runs leave nothing in the repository."""
+    dest.mkdir(parents=True, exist_ok=True)
+    shutil.copy(ROOT / "Snakefile", dest / "Snakefile")
+    for folder in ("workflow", "config", "profiles"):
+        shutil.copytree(ROOT / folder, dest / folder, symlinks=False)
+    return dest
+
+
+def _snakemake(workdir: Path, *args: str, timeout: float = 600) -> subprocess.CompletedProcess:
+    return subprocess.run([*SNAKEMAKE, *args], cwd=workdir, capture_output=True, text=True,
+                          timeout=timeout)
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return _copy_workflow(tmp_path_factory.mktemp("wf"))
+
+
+@pytest.mark.parametrize("extra", [[], ["--configfile", "config/test.yaml"]])
+def test_dry_run(workdir: Path, extra: list[str]) -> None:
+    res = _snakemake(workdir, "-n", "--cores", "2", *extra)
+    assert res.returncode == 0, res.stderr
+    n_sets = 11 if not extra else 3
+    for rule, count in (("tasks", n_sets), ("optimize", 2), ("smm", 4 * n_sets), ("render", 4)):
+        assert any(line.split()[:2] == [rule, str(count)] for line in res.stdout.splitlines()), (
+            rule, res.stdout[-2000:])
+
+
+def test_lint(workdir: Path) -> None:
+    res = _snakemake(workdir, "--lint")
+    assert res.returncode == 0, res.stdout + res.stderr
+
+
+def test_slurm_profile_dry_run(workdir: Path) -> None:
+    res = _snakemake(workdir, "-n", "--profile", "profiles/slurm")
+    assert res.returncode == 0, res.stderr
+
+
+@pytest.mark.parametrize(("setting", "message"), [
+    ("optimizer: {pso: {n_particles: 0}}", "'optimizer.pso.n_particles': got 0"),
+    ("design: {space: {x: {min: 0.0, max: 0.7, step: 0.3}}}",
+     "'design.space.x.step': 0.3 does not divide"),
+    ("robot: {urdf: missing.urdf}", "'robot.urdf': 'missing.urdf' is not a readable file"),
+    ("tasks: {n_pairs: 20, colour: red}", "unknown key(s) ['colour']"),
+])
+def test_bad_config_stops_the_workflow(workdir: Path, tmp_path: Path, setting: str,
+                                       message: str) -> None:
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(setting + "\n")
+    res = _snakemake(workdir, "-n", "--cores", "1", "--configfile", str(bad))
+    assert res.returncode != 0
+    out = res.stdout + res.stderr  # Snakemake 9 prints errors on stdout
+    assert "ConfigError" in out and message in out
+
+
+# ---- the tiny study, end to end -----------------------------------------------------------------
+def _run_tiny(dest: Path, cores: int) -> Path:
+    metric = pytest.importorskip("smmdesign.metric")  # the SMM core (lead's issue)
+    if not hasattr(metric, "evaluate_design"):
+        pytest.skip("smmdesign.metric.evaluate_design is not there yet")
+    wd = _copy_workflow(dest)
+    res = _snakemake(wd, "--cores", str(cores), "--configfile", "config/test.yaml")
+    assert res.returncode == 0, res.stderr[-5000:]
+    return wd
+
+
+@pytest.fixture(scope="module")
+def tiny_runs(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
+    return (_run_tiny(tmp_path_factory.mktemp("tiny2"), 2),
+            _run_tiny(tmp_path_factory.mktemp("tiny1"), 1))
+
+
+@pytest.mark.slow
+def test_tiny_study_outputs(tiny_runs: tuple[Path, Path]) -> None:
+    wd = tiny_runs[0]
+    res = wd / "results"
+    for ts in TINY_TASKSETS:
+        with h5py.File(res / "tasks" / f"{ts}.h5") as f:
+            assert f["P"].shape == (3, 4, 4) and f["C"].shape == (3, 4, 4)
+            assert bool(f.attrs["complete"])
+    for method in METHODS:
+        design = json.loads((res / "designs" / f"{method}.json").read_text())
+        assert design["method"] == method and set(design["rho"]) == {
+            "x", "y", "z", "pitch_deg", "camber_deg"}
+        for ts in TINY_TASKSETS:
+            with h5py.File(res / "smm" / method / f"{ts}.h5") as f:
+                assert bool(f.attrs["complete"])
+        img = mpimg.imread(res / "figures" / "designs" / f"{method}.png")
+        assert img.shape[:2] == (240, 320)
+    from smmdesign.evaluate import read_metrics_csv
+
+    metrics = read_metrics_csv(res / "evaluation" / "metrics.csv")
+    assert len(metrics) == len(METHODS) * len(TINY_TASKSETS)
+    assert (metrics["n_targets"] == 3).all()
+    assert set(metrics["split"]) == {"train", "heldout"}
+    table = (res / "evaluation" / "table.md").read_text()
+    assert all(f"| {m} |" in table for m in METHODS)
+    for name in ("success_rate", "manipulability_density", "md_vs_sr", "convergence"):
+        assert mpimg.imread(res / "figures" / f"{name}.png").shape[0] > 100
+    history = (res / "optimize" / "MD_history.csv").read_text().splitlines()
+    assert len(history) == 1 + 2  # header + 2 PSO iterations
+    assert (res / "optimize" / "MD_cache.h5").exists()
+    assert (wd / "logs" / "optimize" / "MD.log").stat().st_size > 0
+    assert (wd / "benchmarks" / "optimize" / "MD.tsv").exists()
+    report = _snakemake(wd, "--configfile", "config/test.yaml", "--report", "report.html")
+    assert report.returncode == 0, report.stderr[-3000:]
+    assert (wd / "report.html").stat().st_size > 10_000
+
+
+@pytest.mark.slow
+def test_tiny_study_is_deterministic_across_cores(tiny_runs: tuple[Path, Path]) -> None:
+    a, b = (wd / "results" for wd in tiny_runs)
+    assert (a / "evaluation/metrics.csv").read_text() == (b / "evaluation/metrics.csv").read_text()
+    for method in METHODS:
+        da = json.loads((a / "designs" / f"{method}.json").read_text())
+        db = json.loads((b / "designs" / f"{method}.json").read_text())
+        da.pop("seconds"), db.pop("seconds")
+        assert da == db, method
+
+
+# ---- rule functions on tiny inputs (no Snakemake) -----------------------------------------------
+def test_tasks_and_expert_rules(tmp_path: Path) -> None:
+    import numpy as np
+
+    from smmdesign import study
+    from smmdesign.config import load_config
+    from smmdesign.design import read_design_json
+    from smmdesign.task import read_taskset
+
+    cfg = load_config(ROOT / "config/test.yaml")
+    study.tasks(cfg, "train", tmp_path / "train.h5")
+    study.tasks(cfg, "heldout_01", tmp_path / "heldout_01.h5")
+    train, held = read_taskset(tmp_path / "train.h5"), read_taskset(tmp_path / "heldout_01.h5")
+    assert train.P.shape == (3, 4, 4) and held.C.shape == (3, 4, 4)
+    assert not np.allclose(train.P, held.P)  # distinct seeds
+    # C_i = P_i Ty(d): the cut point sits d along P's y axis.
+    d = cfg["tasks"]["peduncle_offset"]
+    np.testing.assert_allclose(train.C[:, :3, 3], train.P[:, :3, 3] + d * train.P[:, :3, 1],
+                               atol=1e-12)
+    study.expert(cfg, tmp_path / "E.json")
+    design = read_design_json(tmp_path / "E.json")
+    np.testing.assert_allclose(design["rho"], [0.175, 0.35, 0.4, 0.0, 0.0])
+    assert design["method"] == "E"
+
+
+def test_logged_sends_errors_to_the_log(tmp_path: Path) -> None:
+    from smmdesign import study
+
+    with pytest.raises(ZeroDivisionError), study.logged(tmp_path / "rule.log"):
+        study.log.info("starting")
+        print("to stderr", file=sys.stderr)
+        _ = 1 / 0
+    text = (tmp_path / "rule.log").read_text()
+    assert "starting" in text and "to stderr" in text and "ZeroDivisionError" in text
+    assert sys.stderr is sys.__stderr__ or "rule.log" not in str(sys.stderr)
+
+
+def _fake_core(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Stand-ins for smmdesign.metric / smm.write_smm_cache with the documented interface."""
+    import types
+    from dataclasses import dataclass
+
+    import numpy as np
+
+    @dataclass(frozen=True)
+    class SmmSettings:
+        step_deg: float = 0.5
+        max_gap_rad: float = 0.02
+
+    def evaluate_design(robot, rho, P, C, environment, settings, record=False):
+        n = P.shape[0]
+        score = float(np.exp(-np.sum(((np.asarray(rho) - [0.3, 0.2, 0.5, 90, 25])
+                                      / [0.5, 0.3, 0.5, 90, 90]) ** 2)))
+        reach = np.ones((n, 2), bool)
+        return types.SimpleNamespace(success_rate=1.0, md=0.04 * score, m=0.08 * score,
+                                     tau_md=0.04 * score * n, tau_m=0.08 * score * n,
+                                     n_targets=n, shoulders_feasible=True,
+                                     pair_md=np.full(n, 0.04 * score),
+                                     pair_m=np.full(n, 0.08 * score), reachable=reach,
+                                     best_q=np.zeros((n, 2, 7)))
+
+    def write_smm_cache(path, evaluation, rho, settings, robot):
+        with h5py.File(path, "w") as f:
+            f.attrs["complete"] = True
+
+    metric = types.ModuleType("smmdesign.metric")
+    metric.SmmSettings, metric.evaluate_design = SmmSettings, evaluate_design
+    monkeypatch.setitem(sys.modules, "smmdesign.metric", metric)
+    import smmdesign.smm
+
+    monkeypatch.setattr(smmdesign.smm, "write_smm_cache", write_smm_cache, raising=False)
+
+
+def test_optimize_and_smm_rules_with_a_fake_core(tmp_path: Path,
+                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+    import numpy as np
+    import pandas as pd
+
+    from smmdesign import study
+    from smmdesign.config import load_config
+    from smmdesign.design import read_design_json
+
+    _fake_core(monkeypatch)
+    cfg = load_config(ROOT / "config/test.yaml")
+    study.tasks(cfg, "train", tmp_path / "train.h5")
+    paths = {k: tmp_path / f"MD_{k}" for k in ("design.json", "history.csv", "cache.h5")}
+    study.optimize(cfg, "MD", tmp_path / "train.h5", paths["design.json"],
+                   paths["history.csv"], paths["cache.h5"], threads=1)
+    design = read_design_json(paths["design.json"])
+    hist = pd.read_csv(paths["history.csv"])
+    assert list(hist["iteration"]) == [0, 1]
+    assert np.all(np.diff(hist["best_objective"]) >= 0)
+    assert design["objective"] == pytest.approx(hist["best_objective"].iloc[-1])
+    assert design["evaluations"] <= 8 and paths["cache.h5"].exists()
+    # A rerun answers every design from the persistent cache.
+    study.optimize(cfg, "MD", tmp_path / "train.h5", paths["design.json"],
+                   paths["history.csv"], paths["cache.h5"], threads=1)
+    assert read_design_json(paths["design.json"])["evaluations"] == 0
+    study.evaluate(cfg, "MD", "train", paths["design.json"], tmp_path / "train.h5",
+                   tmp_path / "smm.h5", tmp_path / "summary.json")
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["split"] == "train" and summary["n_targets"] == 3
+    assert len(summary["best_q"]) == 3 and len(summary["best_q"][0][0]) == 7
+
+
+def test_baseline_rule(tmp_path: Path) -> None:
+    import numpy as np
+
+    from smmdesign import study
+    from smmdesign.config import load_config
+    from smmdesign.design import SearchSpace, read_design_json
+
+    cfg = load_config(ROOT / "config/test.yaml")
+    study.tasks(cfg, "train", tmp_path / "train.h5")
+    study.baseline(cfg, tmp_path / "train.h5", tmp_path / "B.json")
+    design = read_design_json(tmp_path / "B.json")
+    budget = cfg["baseline"]["restarts"] * cfg["baseline"]["max_evals_per_restart"]
+    assert design["method"] == "B" and 1 <= design["evaluations"] <= budget
+    lower, upper = SearchSpace.from_config(cfg["design"]["space"]).bounds
+    assert np.all(design["rho"] >= lower) and np.all(design["rho"] <= upper)
+    assert 0.0 <= design["mmc_success_rate"] <= 1.0 and design["objective"] >= 0.0

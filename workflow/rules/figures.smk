@@ -1,0 +1,67 @@
+# Figures (seaborn) and pictures of the designs (PyBullet TinyRenderer).
+
+
+rule figures:
+    input:
+        metrics="results/evaluation/metrics.csv",
+    output:
+        success_rate=report(
+            "results/figures/success_rate.png",
+            caption="../report/success_rate.rst",
+            category="Figures",
+        ),
+        manipulability_density=report(
+            "results/figures/manipulability_density.png",
+            caption="../report/manipulability_density.rst",
+            category="Figures",
+        ),
+        md_vs_sr=report(
+            "results/figures/md_vs_sr.png",
+            caption="../report/md_vs_sr.rst",
+            category="Figures",
+        ),
+    log:
+        "logs/figures/figures.log",
+    conda:
+        "../envs/smmdesign.yaml"
+    script:
+        "../scripts/figures.py"
+
+
+rule convergence:
+    input:
+        histories=expand("results/optimize/{metric}_history.csv", metric=PSO_METRICS),
+    params:
+        metrics=PSO_METRICS,
+    output:
+        report(
+            "results/figures/convergence.png",
+            caption="../report/convergence.rst",
+            category="Figures",
+        ),
+    log:
+        "logs/figures/convergence.log",
+    conda:
+        "../envs/smmdesign.yaml"
+    script:
+        "../scripts/convergence.py"
+
+
+rule render:
+    input:
+        design="results/designs/{method}.json",
+        taskset="results/tasks/train.h5",
+        summary="results/evaluation/{method}/train.json",
+    output:
+        report(
+            "results/figures/designs/{method}.png",
+            caption="../report/design.rst",
+            category="Designs",
+            subcategory="{method}",
+        ),
+    log:
+        "logs/figures/designs/{method}.log",
+    conda:
+        "../envs/smmdesign.yaml"
+    script:
+        "../scripts/render.py"

@@ -1,0 +1,48 @@
+# Designs: PSO per metric (MD, M), the expert's design E and the MMC baseline B.
+
+
+rule optimize:
+    input:
+        taskset="results/tasks/train.h5",
+    output:
+        design="results/designs/{metric}.json",
+        history="results/optimize/{metric}_history.csv",
+    params:
+        # The persistent design cache is deliberately not an output: Snakemake deletes the
+        # outputs of a failed or rerun job, and the cache must survive both.
+        cache="results/optimize/{metric}_cache.h5",
+    log:
+        "logs/optimize/{metric}.log",
+    benchmark:
+        "benchmarks/optimize/{metric}.tsv"
+    threads: 2
+    conda:
+        "../envs/smmdesign.yaml"
+    script:
+        "../scripts/optimize.py"
+
+
+rule expert:
+    output:
+        "results/designs/E.json",
+    log:
+        "logs/designs/E.log",
+    conda:
+        "../envs/smmdesign.yaml"
+    script:
+        "../scripts/expert.py"
+
+
+rule baseline:
+    input:
+        taskset="results/tasks/train.h5",
+    output:
+        "results/designs/B.json",
+    log:
+        "logs/designs/B.log",
+    benchmark:
+        "benchmarks/designs/B.tsv"
+    conda:
+        "../envs/smmdesign.yaml"
+    script:
+        "../scripts/baseline.py"

@@ -1,0 +1,1 @@
+../../src/smmdesign/schemas/config.schema.yaml

@@ -1,0 +1,7 @@
+# Rule script: unpack the `snakemake` object and call smmdesign.study; stderr goes to the log.
+from smmdesign import study
+
+snakemake = snakemake  # noqa: F821  (injected by Snakemake)
+
+with study.logged(snakemake.log[0]):
+    study.expert(snakemake.config, snakemake.output[0])

@@ -1,0 +1,12 @@
+# Rule script: unpack the `snakemake` object and call smmdesign.study; stderr goes to the log.
+from smmdesign import study
+
+snakemake = snakemake  # noqa: F821  (injected by Snakemake)
+
+with study.logged(snakemake.log[0]):
+    study.metrics(
+        designs=list(snakemake.input.designs),
+        summaries=list(snakemake.input.summaries),
+        csv=snakemake.output.csv,
+        table=snakemake.output.table,
+    )

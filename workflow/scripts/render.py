@@ -1,0 +1,13 @@
+# Rule script: unpack the `snakemake` object and call smmdesign.study; stderr goes to the log.
+from smmdesign import study
+
+snakemake = snakemake  # noqa: F821  (injected by Snakemake)
+
+with study.logged(snakemake.log[0]):
+    study.render(
+        snakemake.config,
+        design=snakemake.input.design,
+        taskset=snakemake.input.taskset,
+        summary=snakemake.input.summary,
+        output=snakemake.output[0],
+    )
