@@ -33,7 +33,8 @@ def capsules_in_base(robot: Robot, link_poses: np.ndarray) -> tuple[np.ndarray, 
     return a, b
 
 
-def _capsule_pairs(robot: Robot) -> tuple[np.ndarray, np.ndarray]:
+def capsule_pairs(robot: Robot) -> tuple[np.ndarray, np.ndarray]:
+    """Indices (i, j) of the capsule pairs checked for self-collision."""
     link = robot.capsules.link
     pairs = [(i, j) for li, lj in SELF_COLLISION_PAIRS
              for i in np.flatnonzero(link == li) for j in np.flatnonzero(link == lj)]
@@ -44,7 +45,7 @@ def _capsule_pairs(robot: Robot) -> tuple[np.ndarray, np.ndarray]:
 def self_collision_clearance(robot: Robot, link_poses: np.ndarray) -> np.ndarray:
     """Smallest clearance [m] over the self-collision capsule pairs, (n, 8, 4, 4) -> (n,)."""
     a, b = capsules_in_base(robot, link_poses)
-    i, j = _capsule_pairs(robot)
+    i, j = capsule_pairs(robot)
     r = robot.capsules.radius
     dist = segment_distance(a[:, i], b[:, i], a[:, j], b[:, j]) - (r[i] + r[j])
     return dist.min(axis=1)

@@ -40,6 +40,11 @@ class ArmGeometry:
     h: np.ndarray  # R6ᵀ e_z
     wrap_low: np.ndarray  # (7,) lower end of each joint's representative interval
 
+    def kernel_args(self) -> tuple[np.ndarray, ...]:
+        """Constants in the argument order of kernels.ik_kernel."""
+        return (self.r4, self.r5, self.r6, self.r7, self.p5, self.p7, self.c0, self.h,
+                np.array(self.k_b_c), self.shoulder, self.wrap_low)
+
     @staticmethod
     def from_robot(robot: Robot) -> ArmGeometry:
         """Check the xArm7 structure (intersecting axes, right angles) and derive the constants."""

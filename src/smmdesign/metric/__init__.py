@@ -1,0 +1,12 @@
+"""Task metrics: criteria on feasible SMM sets (M, MD) and the dual-arm task metric τ."""
+
+from smmdesign.metric.criteria import (
+    best_configurations,
+    manipulability_density,
+    max_manipulability,
+    reachable,
+)
+from smmdesign.metric.task_metric import METRICS, DesignEvaluation, SmmSettings, evaluate_design
+
+__all__ = ["METRICS", "DesignEvaluation", "SmmSettings", "best_configurations", "evaluate_design",
+           "manipulability_density", "max_manipulability", "reachable"]

@@ -1,0 +1,125 @@
+"""Dual-arm task metric τ(ρ; T) and success rate (paper eq. 6, DESIGN.md §5).
+
+Arm 0 (base B0, +y) reaches P_i and arm 1 (B1, −y) reaches C_i; τ = Σ_i min(crit(U_P_i),
+crit(U_C_i)); success rate = fraction of pairs where both feasible sets are non-empty.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from smmdesign.environment import Environment
+from smmdesign.errors import ConfigError
+from smmdesign.metric.criteria import (
+    best_configurations,
+    manipulability_density,
+    max_manipulability,
+    reachable,
+)
+from smmdesign.robot.model import Robot
+from smmdesign.smm.ik import ArmGeometry
+from smmdesign.smm.sweep import SMM, compute_smm_batch
+
+METRICS = ("MD", "M")
+
+
+@dataclass(frozen=True)
+class SmmSettings:
+    """Resolution of the SMM sweep.
+
+    Attributes:
+        step_deg: q7 grid step [deg], in (0, 90].
+        max_gap_rad: Largest joint-space spacing of consecutive samples [rad], in (0, 1].
+    """
+
+    step_deg: float = 0.5
+    max_gap_rad: float = 0.02
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.step_deg, int | float) and 0.0 < self.step_deg <= 90.0):
+            raise ConfigError(f"smm.step_deg must lie in (0, 90] degrees, got {self.step_deg!r}")
+        if not (isinstance(self.max_gap_rad, int | float) and 0.0 < self.max_gap_rad <= 1.0):
+            raise ConfigError(f"smm.max_gap_rad must lie in (0, 1] rad, got {self.max_gap_rad!r}")
+
+
+@dataclass(frozen=True)
+class DesignEvaluation:
+    """Score of one design on one task set (N target pairs)."""
+
+    success_rate: float
+    md: float  # τ_MD / N
+    m: float  # τ_M / N
+    tau_md: float
+    tau_m: float
+    n_targets: int
+    shoulders_feasible: bool
+    pair_md: np.ndarray  # (N,)
+    pair_m: np.ndarray  # (N,)
+    target_md: np.ndarray  # (N, 2) MD of U_P (arm 0) and U_C (arm 1)
+    target_m: np.ndarray  # (N, 2)
+    reachable: np.ndarray  # (N, 2) bool
+    best_q: np.ndarray  # (N, 2, 7), NaN where unreachable
+    base_in_world: np.ndarray  # (2, 4, 4)
+    smm: tuple[SMM, SMM] | None = field(default=None, repr=False)
+
+    def objective(self, metric: str) -> float:
+        """τ/N for metric 'MD' or 'M'."""
+        if metric not in METRICS:
+            raise ConfigError(f"metric must be one of {METRICS}, got {metric!r}")
+        return self.md if metric == "MD" else self.m
+
+
+def evaluate_design(robot: Robot, rho: np.ndarray, P: np.ndarray, C: np.ndarray,
+                    environment: Environment, settings: SmmSettings | None = None,
+                    record: bool = False, geometry: ArmGeometry | None = None
+                    ) -> DesignEvaluation:
+    """Generate → Filter → Criterion for both arms of a design on target pairs.
+
+    Args:
+        robot: The arm model (both arms are the same).
+        rho: Design (x, y, z [m], pitch_deg, camber_deg), (5,).
+        P: Pepper frames in the world, (N, 4, 4), reached by arm 0.
+        C: Peduncle frames in the world, (N, 4, 4), reached by arm 1.
+        environment: Ground, ridge and obstacles.
+        settings: SMM resolution.
+        record: Keep both arms' SMMs in the result (for SMM caches).
+        geometry: Precomputed closed-form constants of `robot`.
+
+    Returns:
+        The evaluation; a design whose shoulders collide scores 0 without computing any SMM.
+    """
+    from smmdesign.design import base_poses, shoulder_feasible
+
+    settings = settings if settings is not None else SmmSettings()
+    rho = np.asarray(rho, dtype=float)
+    P, C = np.asarray(P, dtype=float), np.asarray(C, dtype=float)
+    n = P.shape[0]
+    b0, b1 = base_poses(rho)
+    bases = np.stack([b0, b1])
+    if not bool(shoulder_feasible(robot, rho, environment)):
+        z = np.zeros(n)
+        return DesignEvaluation(0.0, 0.0, 0.0, 0.0, 0.0, n, False, z, z.copy(),
+                                np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2), bool),
+                                np.full((n, 2, 7), np.nan), bases, None)
+    geom = geometry if geometry is not None else ArmGeometry.from_robot(robot)
+    smms = []
+    for base, targets in ((b0, P), (b1, C)):
+        world_to_base = np.linalg.inv(base)
+        obstacles = [o.expressed_in(base) for o in environment.filter_obstacles()]
+        smms.append(compute_smm_batch(robot, world_to_base @ targets, settings.step_deg,
+                                      settings.max_gap_rad, obstacles, geometry=geom))
+    md = np.stack([manipulability_density(s) for s in smms], axis=1)
+    m = np.stack([max_manipulability(s) for s in smms], axis=1)
+    reach = np.stack([reachable(s) for s in smms], axis=1)
+    best = np.stack([best_configurations(s) for s in smms], axis=1)
+    pair_md, pair_m = md.min(axis=1), m.min(axis=1)
+    success = reach.all(axis=1)
+    return DesignEvaluation(
+        success_rate=float(success.mean()) if n else 0.0,
+        md=float(pair_md.mean()) if n else 0.0, m=float(pair_m.mean()) if n else 0.0,
+        tau_md=float(pair_md.sum()), tau_m=float(pair_m.sum()), n_targets=n,
+        shoulders_feasible=True, pair_md=pair_md, pair_m=pair_m, target_md=md, target_m=m,
+        reachable=reach, best_q=best, base_in_world=bases,
+        smm=(smms[0], smms[1]) if record else None)

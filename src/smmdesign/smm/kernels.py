@@ -1,0 +1,492 @@
+"""Compiled (numba) fast path of the closed form, the refinement test and the Filter stage.
+
+Each kernel computes, per sample, exactly the formulas of the numpy reference in ik.py,
+sweep.py, filter.py and robot/model.py; tests hold them equal to that reference and PyBullet.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+_TWO_PI = 2.0 * math.pi
+
+
+@njit(cache=True, inline="always")
+def _two_roots(alpha: float, beta: float, gamma: float) -> tuple[float, float, float]:
+    r = math.hypot(alpha, beta)
+    if r > 1e-12:
+        margin = abs(gamma) / r - 1.0
+        ratio = gamma / r if margin <= 0.0 else 0.0
+    else:
+        margin = math.inf
+        ratio = 0.0
+    phi = math.atan2(beta, alpha)
+    delta = math.acos(min(1.0, max(-1.0, ratio)))
+    return phi - delta, phi + delta, margin
+
+
+@njit(cache=True, inline="always")
+def _wrap(q: float, low: float) -> float:
+    """q mapped into [low, low + 2π) (q is within a few turns of it)."""
+    if low <= q < low + _TWO_PI:
+        return q
+    return low + (q - low) % _TWO_PI
+
+
+@njit(cache=True, inline="always")
+def _adiff(a: float, b: float) -> float:
+    """a - b wrapped to [-π, π)."""
+    d = a - b
+    if -math.pi <= d < math.pi:
+        return d
+    return (d + math.pi) % _TWO_PI - math.pi
+
+
+@njit(cache=True, inline="always")
+def _mat_rz(m: np.ndarray, out: np.ndarray, c: float, s: float) -> None:
+    """out = m @ Rz with Rz = [[c, -s, 0], [s, c, 0], [0, 0, 1]]."""
+    for i in range(3):
+        out[i, 0] = c * m[i, 0] + s * m[i, 1]
+        out[i, 1] = -s * m[i, 0] + c * m[i, 1]
+        out[i, 2] = m[i, 2]
+
+
+@njit(cache=True, inline="always")
+def _matmul3(x: np.ndarray, y: np.ndarray, out: np.ndarray) -> None:
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = x[i, 0] * y[0, j] + x[i, 1] * y[1, j] + x[i, 2] * y[2, j]
+
+
+@njit(cache=True)
+def ik_kernel(flange: np.ndarray, q7: np.ndarray, r4: np.ndarray, r5: np.ndarray,
+              r6f: np.ndarray, r7: np.ndarray, p5: np.ndarray, p7: np.ndarray, c0: np.ndarray,
+              h: np.ndarray, kbc: np.ndarray, shoulder: np.ndarray, wrap_low: np.ndarray
+              ) -> tuple[np.ndarray, np.ndarray]:  # pragma: no cover - compiled
+    """Same as ik.ik_fixed_q7_margin: q (n, 8, 7) and margin (n, 8)."""
+    n = q7.shape[0]
+    q_out = np.empty((n, 8, 7))
+    m_out = np.empty((n, 8))
+    a = np.empty((3, 3))
+    r6 = np.empty((3, 3))
+    t1 = np.empty((3, 3))
+    t2 = np.empty((3, 3))
+    d = np.empty(3)
+    w = np.empty(3)
+    for k in range(n):
+        c7, s7 = math.cos(q7[k]), math.sin(q7[k])
+        for i in range(3):
+            a[i, 0] = c7 * flange[k, i, 0] - s7 * flange[k, i, 1]
+            a[i, 1] = s7 * flange[k, i, 0] + c7 * flange[k, i, 1]
+            a[i, 2] = flange[k, i, 2]
+        for i in range(3):
+            for j in range(3):
+                r6[i, j] = a[i, 0] * r7[j, 0] + a[i, 1] * r7[j, 1] + a[i, 2] * r7[j, 2]
+        for i in range(3):
+            wi = flange[k, i, 3] - (r6[i, 0] * p7[0] + r6[i, 1] * p7[1] + r6[i, 2] * p7[2])
+            d[i] = wi - shoulder[i]
+        dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
+        q4m, q4p, m4 = _two_roots(kbc[1], kbc[2], dd - kbc[0])
+        if m4 > 0.0:  # wrist out of reach: no branch exists
+            q_out[k] = 0.0
+            m_out[k] = m4
+            continue
+        for i in range(3):
+            w[i] = r6[0, i] * d[0] + r6[1, i] * d[1] + r6[2, i] * d[2]
+        for s4 in range(2):
+            q4 = q4m if s4 == 0 else q4p
+            c4, sn4 = math.cos(q4), math.sin(q4)
+            rp0, rp1, rp2 = c4 * p5[0] - sn4 * p5[1], sn4 * p5[0] + c4 * p5[1], p5[2]
+            v0 = c0[0] + r4[0, 0] * rp0 + r4[0, 1] * rp1 + r4[0, 2] * rp2
+            v1 = c0[1] + r4[1, 0] * rp0 + r4[1, 1] * rp1 + r4[1, 2] * rp2
+            v2 = c0[2] + r4[2, 0] * rp0 + r4[2, 1] * rp1 + r4[2, 2] * rp2
+            x0 = r4[0, 0] * v0 + r4[1, 0] * v1 + r4[2, 0] * v2
+            x1 = r4[0, 1] * v0 + r4[1, 1] * v1 + r4[2, 1] * v2
+            x2 = r4[0, 2] * v0 + r4[1, 2] * v1 + r4[2, 2] * v2
+            y0, y1, y2 = c4 * x0 + sn4 * x1, -sn4 * x0 + c4 * x1, x2
+            u0 = r5[0, 0] * y0 + r5[1, 0] * y1 + r5[2, 0] * y2
+            u1 = r5[0, 1] * y0 + r5[1, 1] * y1 + r5[2, 1] * y2
+            u2 = r5[0, 2] * y0 + r5[1, 2] * y1 + r5[2, 2] * y2
+            alpha = h[0] * w[0] + h[1] * w[1]
+            beta = h[1] * w[0] - h[0] * w[1]
+            gamma = u2 - h[2] * w[2]
+            q6m, q6p, m6 = _two_roots(alpha, beta, gamma)
+            _mat_rz(r4, t1, c4, sn4)
+            _matmul3(t1, r5, a)  # a = r4 Rz(q4) r5
+            for s6 in range(2):
+                q6 = q6m if s6 == 0 else q6p
+                c6, sn6 = math.cos(q6), math.sin(q6)
+                rw0, rw1, rw2 = c6 * w[0] - sn6 * w[1], sn6 * w[0] + c6 * w[1], w[2]
+                m0 = r6f[0, 0] * rw0 + r6f[0, 1] * rw1 + r6f[0, 2] * rw2
+                m1 = r6f[1, 0] * rw0 + r6f[1, 1] * rw1 + r6f[1, 2] * rw2
+                q5 = math.atan2(u1, u0) - math.atan2(m1, m0)
+                _mat_rz(a, t1, math.cos(q5), math.sin(q5))
+                _matmul3(t1, r6f, t2)
+                _mat_rz(t2, t1, c6, sn6)  # t1 = R3_6
+                # R0_3 = R6 R3_6ᵀ: only entries (0,2), (1,2), (2,0), (2,1), (2,2) are needed.
+                e02 = r6[0, 0] * t1[2, 0] + r6[0, 1] * t1[2, 1] + r6[0, 2] * t1[2, 2]
+                e12 = r6[1, 0] * t1[2, 0] + r6[1, 1] * t1[2, 1] + r6[1, 2] * t1[2, 2]
+                e20 = r6[2, 0] * t1[0, 0] + r6[2, 1] * t1[0, 1] + r6[2, 2] * t1[0, 2]
+                e21 = r6[2, 0] * t1[1, 0] + r6[2, 1] * t1[1, 1] + r6[2, 2] * t1[1, 2]
+                e22 = r6[2, 0] * t1[2, 0] + r6[2, 1] * t1[2, 1] + r6[2, 2] * t1[2, 2]
+                sb = math.hypot(e02, e12)
+                margin = max(m4, m6) if sb > 1e-12 else math.inf
+                for s2 in range(2):
+                    sign = 1.0 if s2 == 0 else -1.0
+                    b = 4 * s4 + 2 * s6 + s2
+                    q_out[k, b, 0] = _wrap(math.atan2(sign * e12, sign * e02), wrap_low[0])
+                    q_out[k, b, 1] = _wrap(math.atan2(sign * sb, e22), wrap_low[1])
+                    q_out[k, b, 2] = _wrap(math.atan2(sign * e21, -sign * e20), wrap_low[2])
+                    q_out[k, b, 3] = _wrap(q4, wrap_low[3])
+                    q_out[k, b, 4] = _wrap(q5, wrap_low[4])
+                    q_out[k, b, 5] = _wrap(q6, wrap_low[5])
+                    q_out[k, b, 6] = _wrap(q7[k], wrap_low[6])
+                    m_out[k, b] = margin
+    return q_out, m_out
+
+
+@njit(cache=True, inline="always")
+def _gap(qa: np.ndarray, qb: np.ndarray) -> float:
+    g = 0.0
+    for j in range(qa.shape[0]):
+        dlt = abs(_adiff(qa[j], qb[j]))
+        if dlt > g:
+            g = dlt
+    return g
+
+
+@njit(cache=True, inline="always")
+def _fold_gap(q: np.ndarray, v: np.ndarray, b: int) -> float:
+    best = math.inf
+    for flip in (4, 2):
+        p = b ^ flip
+        if v[p]:
+            g = _gap(q[b], q[p])
+            if g < best:
+                best = g
+    return best
+
+
+@njit(cache=True)
+def split_kernel(q: np.ndarray, v: np.ndarray, left: np.ndarray, right: np.ndarray,
+                 max_gap: float) -> np.ndarray:  # pragma: no cover - compiled
+    n = left.shape[0]
+    out = np.zeros(n, dtype=np.bool_)
+    for k in range(n):
+        i, j = left[k], right[k]
+        for b in range(8):
+            va, vb = v[i, b], v[j, b]
+            if va and vb:
+                if _gap(q[i, b], q[j, b]) > max_gap:
+                    out[k] = True
+                    break
+            elif va:
+                if _fold_gap(q[i], v[i], b) > max_gap:
+                    out[k] = True
+                    break
+            elif vb:
+                if _fold_gap(q[j], v[j], b) > max_gap:
+                    out[k] = True
+                    break
+    return out
+
+
+@njit(cache=True, inline="always")
+def _segment_distance(ca: np.ndarray, cb: np.ndarray, i: int, j: int) -> float:
+    """Distance between segments ca[i]-cb[i] and ca[j]-cb[j] (same steps as geometry.py)."""
+    eps = 1e-14
+    d1x, d1y, d1z = cb[i, 0] - ca[i, 0], cb[i, 1] - ca[i, 1], cb[i, 2] - ca[i, 2]
+    d2x, d2y, d2z = cb[j, 0] - ca[j, 0], cb[j, 1] - ca[j, 1], cb[j, 2] - ca[j, 2]
+    rx, ry, rz = ca[i, 0] - ca[j, 0], ca[i, 1] - ca[j, 1], ca[i, 2] - ca[j, 2]
+    a = d1x * d1x + d1y * d1y + d1z * d1z
+    e = d2x * d2x + d2y * d2y + d2z * d2z
+    f = d2x * rx + d2y * ry + d2z * rz
+    c = d1x * rx + d1y * ry + d1z * rz
+    b = d1x * d2x + d1y * d2y + d1z * d2z
+    a_safe = a if a > eps else 1.0
+    e_safe = e if e > eps else 1.0
+    denom = a * e - b * b
+    if denom > eps * max(a * e, eps):
+        s = min(1.0, max(0.0, (b * f - c * e) / denom))
+    else:
+        s = 0.0
+    t = (b * s + f) / e_safe
+    if t < 0.0:
+        s = min(1.0, max(0.0, -c / a_safe))
+    elif t > 1.0:
+        s = min(1.0, max(0.0, (b - c) / a_safe))
+    t = min(1.0, max(0.0, t))
+    if a <= eps:
+        t = min(1.0, max(0.0, f / e_safe))
+        s = 0.0
+    if e <= eps:
+        if a > eps:
+            s = min(1.0, max(0.0, -c / a_safe))
+        t = 0.0
+    dx = (rx + d1x * s) - d2x * t
+    dy = (ry + d1y * s) - d2y * t
+    dz = (rz + d1z * s) - d2z * t
+    return math.sqrt(dx * dx + dy * dy + dz * dz)
+
+
+@njit(cache=True)
+def filter_kernel(q: np.ndarray, target: np.ndarray, flange_targets: np.ndarray,
+                  fixed: np.ndarray, tool: np.ndarray, limits: np.ndarray, cap_link: np.ndarray,
+                  cap_a: np.ndarray, cap_b: np.ndarray, cap_r: np.ndarray, pair_i: np.ndarray,
+                  pair_j: np.ndarray, moving: np.ndarray, hs_normal: np.ndarray,
+                  hs_offset: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                  np.ndarray, np.ndarray]:  # pragma: no cover
+    """Per sample: flange pose error, within limits, self clearance, half-space clearance, μ.
+
+    Clearances are only computed where the earlier stages passed (NaN otherwise); the self
+    clearance has the exact sign (the verdict) but is a bound where it is not the minimum.
+    """
+    n = q.shape[0]
+    n_cap = cap_link.shape[0]
+    err = np.empty(n)
+    within = np.empty(n, dtype=np.bool_)
+    self_cl = np.full(n, np.nan)
+    hs_cl = np.full(n, np.nan)
+    mu = np.empty(n)
+    rot = np.zeros((8, 3, 3))
+    pos = np.zeros((8, 3))
+    rot[0, 0, 0] = rot[0, 1, 1] = rot[0, 2, 2] = 1.0
+    ca = np.empty((n_cap, 3))
+    cb = np.empty((n_cap, 3))
+    jac = np.empty((6, 7))
+    jjt = np.empty((6, 6))
+    tmp = np.empty((3, 3))
+    bound = np.empty(n_cap)  # bounding-sphere radius about each capsule's midpoint
+    for c_ in range(n_cap):
+        half = 0.0
+        for r_ in range(3):
+            half += (cap_b[c_, r_] - cap_a[c_, r_]) ** 2
+        bound[c_] = 0.5 * math.sqrt(half) + cap_r[c_]
+    for k in range(n):
+        for i in range(7):
+            for r_ in range(3):
+                acc = pos[i, r_]
+                for c_ in range(3):
+                    acc += rot[i, r_, c_] * fixed[i, c_, 3]
+                pos[i + 1, r_] = acc
+                for c_ in range(3):
+                    tmp[r_, c_] = (rot[i, r_, 0] * fixed[i, 0, c_] + rot[i, r_, 1] * fixed[i, 1, c_]
+                                   + rot[i, r_, 2] * fixed[i, 2, c_])
+            c, s = math.cos(q[k, i]), math.sin(q[k, i])
+            for r_ in range(3):
+                rot[i + 1, r_, 0] = c * tmp[r_, 0] + s * tmp[r_, 1]
+                rot[i + 1, r_, 1] = -s * tmp[r_, 0] + c * tmp[r_, 1]
+                rot[i + 1, r_, 2] = tmp[r_, 2]
+        e = 0.0
+        t = target[k]
+        for r_ in range(3):
+            for c_ in range(3):
+                e = max(e, abs(rot[7, r_, c_] - flange_targets[t, r_, c_]))
+            e = max(e, abs(pos[7, r_] - flange_targets[t, r_, 3]))
+        err[k] = e
+        ok = True
+        for j in range(7):
+            if q[k, j] < limits[j, 0] or q[k, j] > limits[j, 1]:
+                ok = False
+        within[k] = ok
+        if ok:
+            for c_ in range(n_cap):
+                lk = cap_link[c_]
+                for r_ in range(3):
+                    ca[c_, r_] = (rot[lk, r_, 0] * cap_a[c_, 0] + rot[lk, r_, 1] * cap_a[c_, 1]
+                                  + rot[lk, r_, 2] * cap_a[c_, 2] + pos[lk, r_])
+                    cb[c_, r_] = (rot[lk, r_, 0] * cap_b[c_, 0] + rot[lk, r_, 1] * cap_b[c_, 1]
+                                  + rot[lk, r_, 2] * cap_b[c_, 2] + pos[lk, r_])
+            # Verdict-exact shortcut: pairs whose bounding spheres are apart cannot touch,
+            # and the first touching pair decides; `best` is then a bound, not the minimum.
+            best = math.inf
+            for p in range(pair_i.shape[0]):
+                i, j = pair_i[p], pair_j[p]
+                sx = 0.5 * (ca[i, 0] + cb[i, 0] - ca[j, 0] - cb[j, 0])
+                sy = 0.5 * (ca[i, 1] + cb[i, 1] - ca[j, 1] - cb[j, 1])
+                sz = 0.5 * (ca[i, 2] + cb[i, 2] - ca[j, 2] - cb[j, 2])
+                reach = bound[i] + bound[j]
+                c2 = sx * sx + sy * sy + sz * sz
+                if c2 > reach * reach:
+                    dist = math.sqrt(c2) - reach
+                else:
+                    dist = _segment_distance(ca, cb, i, j) - (cap_r[i] + cap_r[j])
+                if dist < best:
+                    best = dist
+                    if best <= 0.0:
+                        break
+            self_cl[k] = best
+            if best > 0.0:
+                hbest = math.inf
+                for h in range(hs_offset.shape[0]):
+                    for c_ in range(n_cap):
+                        if moving[c_]:
+                            da = (ca[c_, 0] * hs_normal[h, 0] + ca[c_, 1] * hs_normal[h, 1]
+                                  + ca[c_, 2] * hs_normal[h, 2])
+                            db = (cb[c_, 0] * hs_normal[h, 0] + cb[c_, 1] * hs_normal[h, 1]
+                                  + cb[c_, 2] * hs_normal[h, 2])
+                            cl = min(da, db) - hs_offset[h] - cap_r[c_]
+                            if cl < hbest:
+                                hbest = cl
+                hs_cl[k] = hbest
+        # Jacobian of the tool point and μ = sqrt(det(J Jᵀ)).
+        tip0 = rot[7, 0, 0] * tool[0] + rot[7, 0, 1] * tool[1] + rot[7, 0, 2] * tool[2] + pos[7, 0]
+        tip1 = rot[7, 1, 0] * tool[0] + rot[7, 1, 1] * tool[1] + rot[7, 1, 2] * tool[2] + pos[7, 1]
+        tip2 = rot[7, 2, 0] * tool[0] + rot[7, 2, 1] * tool[1] + rot[7, 2, 2] * tool[2] + pos[7, 2]
+        for i in range(7):
+            z0, z1, z2 = rot[i + 1, 0, 2], rot[i + 1, 1, 2], rot[i + 1, 2, 2]
+            dx0, dx1, dx2 = tip0 - pos[i + 1, 0], tip1 - pos[i + 1, 1], tip2 - pos[i + 1, 2]
+            jac[0, i] = z1 * dx2 - z2 * dx1
+            jac[1, i] = z2 * dx0 - z0 * dx2
+            jac[2, i] = z0 * dx1 - z1 * dx0
+            jac[3, i], jac[4, i], jac[5, i] = z0, z1, z2
+        for r_ in range(6):
+            for c_ in range(r_, 6):
+                acc = 0.0
+                for i in range(7):
+                    acc += jac[r_, i] * jac[c_, i]
+                jjt[r_, c_] = acc
+                jjt[c_, r_] = acc
+        mu[k] = math.sqrt(max(_det(jjt), 0.0))
+    return err, within, self_cl, hs_cl, mu
+
+
+@njit(cache=True, inline="always")
+def _det(m: np.ndarray) -> float:
+    """Determinant by LU with partial pivoting (m is overwritten)."""
+    n = m.shape[0]
+    det = 1.0
+    for c in range(n):
+        p = c
+        for r in range(c + 1, n):
+            if abs(m[r, c]) > abs(m[p, c]):
+                p = r
+        if m[p, c] == 0.0:
+            return 0.0
+        if p != c:
+            for j in range(n):
+                m[c, j], m[p, j] = m[p, j], m[c, j]
+            det = -det
+        det *= m[c, c]
+        for r in range(c + 1, n):
+            f = m[r, c] / m[c, c]
+            for j in range(c, n):
+                m[r, j] -= f * m[c, j]
+    return det
+
+
+@njit(cache=True)
+def edge_kernel(q: np.ndarray, v: np.ndarray, nxt: np.ndarray, max_gap: float
+                ) -> tuple[np.ndarray, np.ndarray]:  # pragma: no cover - compiled
+    """Consecutive-sample links of each branch and their Euclidean joint-space lengths."""
+    s = q.shape[0]
+    linked = np.zeros((s, 8), dtype=np.bool_)
+    step = np.zeros((s, 8))
+    for k in range(s):
+        j = nxt[k]
+        if j == k:
+            continue
+        for b in range(8):
+            if v[k, b] and v[j, b]:
+                g = 0.0
+                acc = 0.0
+                for i in range(7):
+                    dlt = _adiff(q[j, b, i], q[k, b, i])
+                    acc += dlt * dlt
+                    if abs(dlt) > g:
+                        g = abs(dlt)
+                if g <= max_gap:
+                    linked[k, b] = True
+                    step[k, b] = math.sqrt(acc)
+    return linked, step
+
+
+@njit(cache=True)
+def nearest_end_kernel(end_tid: np.ndarray, end_q: np.ndarray, max_gap: float
+                       ) -> np.ndarray:  # pragma: no cover - compiled
+    """For ends sorted by target: index of the nearest other end of the same target within
+    max_gap (max-norm, angles mod 2π), or -1."""
+    e = end_tid.shape[0]
+    out = np.full(e, -1, dtype=np.int64)
+    start = 0
+    while start < e:
+        stop = start
+        while stop < e and end_tid[stop] == end_tid[start]:
+            stop += 1
+        for i in range(start, stop):
+            best = math.inf
+            for j in range(start, stop):
+                if i != j:
+                    g = _gap(end_q[i], end_q[j])
+                    if g < best:
+                        best = g
+                        if g <= max_gap:
+                            out[i] = j
+            if best > max_gap:
+                out[i] = -1
+        start = stop
+    return out
+
+
+@njit(cache=True, inline="always")
+def _dist(q: np.ndarray, i: int, j: int, b: int) -> float:
+    acc = 0.0
+    for m in range(7):
+        dlt = _adiff(q[j, b, m], q[i, b, m])
+        acc += dlt * dlt
+    return math.sqrt(acc)
+
+
+@njit(cache=True)
+def thin_kernel(q: np.ndarray, valid: np.ndarray, nxt: np.ndarray, prv: np.ndarray,
+                linked: np.ndarray, max_gap: float
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray
+                           ]:  # pragma: no cover - compiled
+    """Walk each branch curve (chains of linked consecutive samples, open or closed) and keep
+    only the samples needed to bound the spacing of kept samples by max_gap (greedy).
+
+    Returns keep (s, 8) and the edges between consecutive kept samples: (sample_a, sample_b,
+    branch, Euclidean length).
+    """
+    s = q.shape[0]
+    keep = np.zeros((s, 8), dtype=np.bool_)
+    visited = np.zeros((s, 8), dtype=np.bool_)
+    cap = s * 8 + 1
+    ea = np.empty(cap, dtype=np.int64)
+    eb = np.empty(cap, dtype=np.int64)
+    ebr = np.empty(cap, dtype=np.int64)
+    el = np.empty(cap)
+    ne = 0
+    for pass_ in range(2):  # 0: open chains from their start, 1: closed loops
+        for b in range(8):
+            for k in range(s):
+                if not valid[k, b] or visited[k, b]:
+                    continue
+                if pass_ == 0 and prv[k] != k and linked[prv[k], b]:
+                    continue
+                start = k
+                visited[k, b] = True
+                keep[k, b] = True
+                last = k
+                cur = k
+                while linked[cur, b]:
+                    nx = nxt[cur]
+                    if nx == start:
+                        ea[ne], eb[ne], ebr[ne], el[ne] = last, start, b, _dist(q, last, start, b)
+                        ne += 1
+                        break
+                    visited[nx, b] = True
+                    drop = False
+                    if linked[nx, b]:
+                        succ = nxt[nx]
+                        drop = _gap(q[last, b], q[succ, b]) <= max_gap
+                    if not drop:
+                        keep[nx, b] = True
+                        ea[ne], eb[ne], ebr[ne], el[ne] = last, nx, b, _dist(q, last, nx, b)
+                        ne += 1
+                        last = nx
+                    cur = nx
+    return keep, ea[:ne], eb[:ne], ebr[:ne], el[:ne]
