@@ -5,7 +5,7 @@
 
 robot:
   urdf: null                      # URDF of the arm; null = the package's xArm7 (capsule collisions)
-  tool_offset: [0.0, 0.0, 0.0]    # tool point in the flange (link 7) frame [m]
+  tool_offset: [0.0, 0.0, 0.172]  # tool point in the flange frame [m]: xArm Gripper TCP
 
 environment:
   ground: true                    # the ground plane z = 0 is an obstacle

@@ -36,9 +36,11 @@ properties:
         type: ["string", "null"]
         default: null
       tool_offset:
-        description: Tool point in the flange (link 7) frame [m], a 3-vector.
+        description: >-
+          Tool point in the flange (link 7) frame [m], a 3-vector. The paper does not give it;
+          the default is the TCP of the UFACTORY xArm Gripper, 0.172 m along the flange z axis.
         $ref: "#/$defs/vector3"
-        default: [0.0, 0.0, 0.0]
+        default: [0.0, 0.0, 0.172]
   environment:
     description: Ground, ridge canopy and extra obstacles (element (ii)).
     type: object

@@ -1,0 +1,114 @@
+"""Command line: `smmdesign evaluate | inspect | render`."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import warnings
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from smmdesign.errors import SmmDesignError
+
+
+def _parse_design(text: str) -> np.ndarray:
+    try:
+        values = [float(v) for v in text.split(",")]
+    except ValueError:
+        values = []
+    if len(values) != 5 or not np.all(np.isfinite(values)):
+        raise SmmDesignError(f"--design must be 5 comma-separated numbers x,y,z,pitch_deg,"
+                             f"camber_deg (metres, degrees), got {text!r}")
+    return np.array(values)
+
+
+def _evaluate(args: argparse.Namespace) -> int:
+    from smmdesign.config import load_config
+    from smmdesign.design import SearchSpace
+    from smmdesign.metric import evaluate_design
+    from smmdesign.study import load_environment, load_robot, read_targets, smm_settings
+
+    rho = _parse_design(args.design)
+    config = load_config(args.config)
+    space = SearchSpace.from_config(config["design"]["space"])
+    if not bool(space.contains(rho)):
+        warnings.warn(f"design {rho.tolist()} lies outside the configured search space "
+                      f"[{space.lower.tolist()}, {space.upper.tolist()}]; evaluating it anyway",
+                      stacklevel=1)
+    P, C = read_targets(args.taskset)
+    ev = evaluate_design(load_robot(config), rho, P, C, load_environment(config),
+                         smm_settings(config))
+    out = {"success_rate": ev.success_rate, "md": ev.md, "m": ev.m, "n_targets": ev.n_targets,
+           "shoulders_feasible": ev.shoulders_feasible}
+    if args.json:
+        print(json.dumps(out, sort_keys=True))
+    else:
+        print(f"success_rate {ev.success_rate:.4f}\nmd {ev.md:.6f}\nm {ev.m:.6f}\n"
+              f"n_targets {ev.n_targets}\nshoulders_feasible {ev.shoulders_feasible}")
+    return 0
+
+
+def _inspect(args: argparse.Namespace) -> int:
+    from smmdesign.inspect import summarize
+
+    print(summarize(Path(args.file)))
+    return 0
+
+
+def _render(args: argparse.Namespace) -> int:
+    from smmdesign.config import load_config
+    from smmdesign.design import write_design_json
+    from smmdesign.study import evaluate, render
+
+    import tempfile
+
+    rho = _parse_design(args.design)
+    config = load_config(args.config)
+    with tempfile.TemporaryDirectory() as tmp:
+        design = Path(tmp) / "design.json"
+        write_design_json(design, "cli", rho, float("nan"), 0, 0.0)
+        summary = Path(tmp) / "summary.json"
+        evaluate(config, "cli", "cli", design, args.taskset, Path(tmp) / "smm.h5", summary)
+        render(config, design, args.taskset, summary, args.output)
+    print(f"wrote {args.output}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the `smmdesign` command."""
+    p = argparse.ArgumentParser(prog="smmdesign", description=__doc__)
+    sub = p.add_subparsers(dest="command", required=True)
+    e = sub.add_parser("evaluate", help="score a design on a task set (success rate, MD, M)")
+    e.add_argument("--design", required=True, help="x,y,z,pitch_deg,camber_deg")
+    e.add_argument("--taskset", required=True, help="task-set HDF5 file")
+    e.add_argument("--config", default=None, help="config YAML (default: the paper's)")
+    e.add_argument("--json", action="store_true", help="print JSON")
+    e.set_defaults(func=_evaluate)
+    i = sub.add_parser("inspect", help="summarize an artifact (HDF5, JSON or CSV)")
+    i.add_argument("file")
+    i.set_defaults(func=_inspect)
+    r = sub.add_parser("render", help="PNG of a design reaching its best pepper pair")
+    r.add_argument("--design", required=True, help="x,y,z,pitch_deg,camber_deg")
+    r.add_argument("--taskset", required=True, help="task-set HDF5 file")
+    r.add_argument("--output", required=True, help="PNG path")
+    r.add_argument("--config", default=None, help="config YAML (default: the paper's)")
+    r.set_defaults(func=_render)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point; returns the exit code (2 with a message for bad input)."""
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args))
+    except SmmDesignError as exc:
+        print(f"smmdesign {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

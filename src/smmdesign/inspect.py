@@ -1,0 +1,87 @@
+"""`smmdesign inspect`: a readable summary of any artifact of the study."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+
+from smmdesign.errors import ArtifactError
+
+STAGES = ("kept", "joint limits", "self-collision", "obstacle/ground")
+
+
+def _attrs(attrs: Any) -> list[str]:
+    out = []
+    for k in sorted(attrs):
+        v = attrs[k]
+        if isinstance(v, np.ndarray):
+            v = np.array2string(v, precision=4, separator=", ")
+        out.append(f"  {k}: {v}")
+    return out
+
+
+def _smm_cache(f: h5py.File) -> list[str]:
+    lines = []
+    for arm in ("arm0", "arm1"):
+        if arm not in f:
+            continue
+        g = f[arm]
+        stage = g["stage"][()]
+        counts = np.bincount(stage, minlength=4)
+        n_t = g["target_reachable"].shape[0]
+        comp = g["component"][()]
+        tgt = g["target"][()]
+        n_comp = len({(int(t), int(c)) for t, c in zip(tgt, comp, strict=True)})
+        lines += [f"{arm} (reaches {g.attrs.get('reaches', '?')}): {stage.size} samples of "
+                  f"{n_t} targets, {n_comp} SMM components",
+                  "  removed by stage: " + ", ".join(f"{STAGES[i]} {counts[i]}"
+                                                     for i in range(4)),
+                  f"  reachable targets: {int(g['target_reachable'][()].sum())}/{n_t}, "
+                  f"mean MD {g['target_md'][()].mean():.5f}, mean M "
+                  f"{g['target_m'][()].mean():.5f}",
+                  f"  total arc length {g['arc_weight'][()].sum():.3f} rad"]
+    return lines
+
+
+def _hdf5(path: Path) -> str:
+    try:
+        f = h5py.File(path, "r")
+    except OSError as exc:
+        raise ArtifactError(f"{str(path)!r} is not a readable HDF5 file: {exc}") from exc
+    with f:
+        kind = f.attrs.get("kind", "unknown")
+        lines = [f"{path}: HDF5, kind {kind}", "attributes:"] + _attrs(f.attrs)
+        lines.append("datasets:")
+
+        def visit(name: str, obj: Any) -> None:
+            if isinstance(obj, h5py.Dataset):
+                lines.append(f"  /{name}: {obj.shape} {obj.dtype}")
+
+        f.visititems(visit)
+        if kind == "smm_cache":
+            lines += ["summary:"] + _smm_cache(f)
+        if not bool(f.attrs.get("complete", False)):
+            lines.append("WARNING: the file is not marked complete (interrupted write?)")
+    return "\n".join(lines)
+
+
+def summarize(path: Path) -> str:
+    """Summary text of an HDF5 (task set, SMM cache, design cache), JSON or CSV artifact."""
+    if not path.is_file():
+        raise ArtifactError(f"{str(path)!r} does not exist")
+    if path.suffix in (".h5", ".hdf5"):
+        return _hdf5(path)
+    if path.suffix == ".json":
+        data = json.loads(path.read_text())
+        brief = {k: v for k, v in data.items() if not isinstance(v, list) or len(v) <= 8}
+        return f"{path}: JSON\n" + json.dumps(brief, indent=2, sort_keys=True)
+    if path.suffix == ".csv":
+        import pandas as pd
+
+        frame = pd.read_csv(path)
+        return f"{path}: CSV, {len(frame)} rows\n" + frame.to_string(max_rows=60)
+    raise ArtifactError(f"{str(path)!r}: unknown artifact type (expected .h5, .json or .csv)")

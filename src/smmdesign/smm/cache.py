@@ -1,0 +1,111 @@
+"""The per-design SMM cache (HDF5): every sample of every target for both arms.
+
+Layout (see README, "HDF5 layouts"):
+  /            attrs: kind="smm_cache", schema_version, package_version, design (5,),
+               design_fields, step_deg, max_gap_rad, robot_model_hash, tool_offset, n_targets,
+               success_rate, md, m, shoulders_feasible, complete (set last)
+  /pairs       md (N,), m (N,), success (N,) bool
+  /arm0, /arm1 attrs: reaches ("P" or "C"); datasets base_in_world (4,4),
+               target_md (N,), target_m (N,), target_reachable (N,) bool, and per sample (K):
+               q (K,7), target (K,) int32, branch (K,) int8, component (K,) int32,
+               stage (K,) int8 (0 kept, 1 joint limits, 2 self-collision, 3 obstacle/ground),
+               within_limits, self_collision_free, obstacle_free, feasible (K,) bool,
+               mu (K,), arc_weight (K,)
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+
+import smmdesign
+from smmdesign.errors import ArtifactError
+from smmdesign.io import SCHEMA_VERSION, atomic_path
+
+KIND = "smm_cache"
+_SAMPLE_FIELDS = ("q", "target", "branch", "component", "stage", "within_limits",
+                  "self_collision_free", "obstacle_free", "feasible", "mu", "arc_weight")
+
+
+def write_smm_cache(path: str | Path, evaluation: Any, rho: np.ndarray, settings: Any,
+                    robot: Any) -> None:
+    """Write a DesignEvaluation made with record=True (or an infeasible one) atomically."""
+    from smmdesign.design import DESIGN_FIELDS
+
+    ev = evaluation
+    with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
+        f.attrs.update({
+            "kind": KIND, "schema_version": SCHEMA_VERSION,
+            "package_version": smmdesign.__version__,
+            "design": np.asarray(rho, dtype=float), "design_fields": list(DESIGN_FIELDS),
+            "step_deg": float(settings.step_deg), "max_gap_rad": float(settings.max_gap_rad),
+            "robot_model_hash": robot.model_hash, "tool_offset": robot.tool_offset,
+            "n_targets": int(ev.n_targets), "success_rate": float(ev.success_rate),
+            "md": float(ev.md), "m": float(ev.m),
+            "shoulders_feasible": bool(ev.shoulders_feasible), "complete": False})
+        pairs = f.create_group("pairs")
+        pairs["md"], pairs["m"] = ev.pair_md, ev.pair_m
+        pairs["success"] = np.asarray(ev.reachable, bool).all(axis=1)
+        for arm in range(2):
+            g = f.create_group(f"arm{arm}")
+            g.attrs["reaches"] = "P" if arm == 0 else "C"
+            g["base_in_world"] = ev.base_in_world[arm]
+            g["target_md"], g["target_m"] = ev.target_md[:, arm], ev.target_m[:, arm]
+            g["target_reachable"] = ev.reachable[:, arm]
+            smm = ev.smm[arm] if ev.smm is not None else None
+            data = _sample_arrays(smm)
+            for name in _SAMPLE_FIELDS:
+                arr = data[name]
+                kw: dict[str, Any] = {}
+                if arr.shape[0] > 1024:
+                    kw = {"compression": "gzip", "compression_opts": 4, "shuffle": True,
+                          "chunks": (min(arr.shape[0], 65536),) + arr.shape[1:]}
+                g.create_dataset(name, data=arr, **kw)
+        f.attrs["complete"] = True
+
+
+def _sample_arrays(smm: Any) -> dict[str, np.ndarray]:
+    if smm is None:
+        empty = np.zeros(0, dtype=bool)
+        return {"q": np.zeros((0, 7)), "target": np.zeros(0, np.int32),
+                "branch": np.zeros(0, np.int8), "component": np.zeros(0, np.int32),
+                "stage": np.zeros(0, np.int8), "within_limits": empty,
+                "self_collision_free": empty, "obstacle_free": empty, "feasible": empty,
+                "mu": np.zeros(0), "arc_weight": np.zeros(0)}
+    return {"q": smm.q, "target": smm.target.astype(np.int32), "branch": smm.branch,
+            "component": smm.component.astype(np.int32), "stage": smm.stage,
+            "within_limits": smm.within_limits, "self_collision_free": smm.self_collision_free,
+            "obstacle_free": smm.obstacle_free, "feasible": smm.feasible, "mu": smm.mu,
+            "arc_weight": smm.arc_weight}
+
+
+def read_smm_cache(path: str | Path) -> dict[str, Any]:
+    """Read and check an SMM cache; returns {'attrs', 'pairs', 'arm0', 'arm1'} of numpy arrays."""
+    path = Path(path)
+    if not path.is_file():
+        raise ArtifactError(f"SMM cache {str(path)!r} does not exist")
+    try:
+        f = h5py.File(path, "r")
+    except OSError as exc:
+        raise ArtifactError(f"SMM cache {str(path)!r} is not an HDF5 file: {exc}") from exc
+    with f:
+        attrs = dict(f.attrs)
+        if attrs.get("kind") != KIND:
+            raise ArtifactError(f"{str(path)!r} is not an SMM cache (kind={attrs.get('kind')!r})")
+        if int(attrs.get("schema_version", -1)) != SCHEMA_VERSION:
+            raise ArtifactError(f"SMM cache {str(path)!r} has schema_version "
+                                f"{attrs.get('schema_version')!r}; this smmdesign reads "
+                                f"{SCHEMA_VERSION}")
+        if not bool(attrs.get("complete", False)):
+            raise ArtifactError(f"SMM cache {str(path)!r} is incomplete (interrupted write)")
+        out: dict[str, Any] = {"attrs": attrs, "pairs": {k: v[()] for k, v in f["pairs"].items()}}
+        for arm in ("arm0", "arm1"):
+            g = f[arm]
+            out[arm] = {k: v[()] for k, v in g.items()} | {"attrs": dict(g.attrs)}
+            bad = [k for k in ("q", "mu", "arc_weight") if not np.all(np.isfinite(out[arm][k]))]
+            if bad:
+                raise ArtifactError(f"SMM cache {str(path)!r}: {arm}/{bad[0]} has NaN or inf")
+    return out
