@@ -24,34 +24,57 @@ JOINTS = [
     ("joint7", (0.076, 0.097, 0.0), "-" + HALF_PI, -2 * math.pi, 2 * math.pi),
 ]
 
-# Capsules per link in the link frame: (end a, end b, radius) in metres.
-CAPSULES: dict[str, list[tuple[tuple[float, float, float], tuple[float, float, float], float]]] = {
-    "link_base": [((-0.015, 0.0, 0.06), (-0.015, 0.0, 0.10), 0.08)],
-    "link1": [((0.0, 0.0, -0.07), (0.0, 0.0, 0.0), 0.06)],
-    "link2": [((0.0, 0.0, 0.0), (0.0, -0.15, 0.06), 0.055)],
-    "link3": [((0.0, 0.0, -0.06), (0.05, 0.0, 0.0), 0.055)],
-    "link4": [((0.0, 0.0, 0.0), (0.08, -0.13, 0.05), 0.055)],
-    "link5": [((0.0, 0.0, -0.14), (0.0, 0.03, 0.0), 0.045)],
-    "link6": [((0.0, 0.0, 0.0), (0.075, 0.03, 0.0), 0.045)],
-    "link7": [((0.0, 0.0, -0.02), (0.0, 0.0, -0.005), 0.04)],
+# Capsules per link in the link frame: (end a, end b, radius, visual role), metres. Fitted by
+# tools/fit_capsules.py to the official meshes: every mesh vertex lies >= 4 mm inside the union.
+Capsule = tuple[tuple[float, float, float], tuple[float, float, float], float, str]
+CAPSULES: dict[str, list[Capsule]] = {
+    "link_base": [
+        ((-0.0003, -0.0001, 0.0081), (-0.0048, 0.0013, 0.1187), 0.0678, "shell"),
+        ((-0.0757, -0.0052, 0.022), (-0.0751, 0.0132, 0.0233), 0.0307, "joint"),
+    ],
+    "link1": [
+        ((-0.0048, -0.0006, -0.1136), (-0.0002, -0.0105, -0.028), 0.056, "shell"),
+        ((-0.0, -0.0204, -0.001), (0.0001, 0.067, -0.0009), 0.0541, "joint"),
+    ],
+    "link2": [
+        ((-0.0005, -0.0107, 0.0833), (-0.0002, -0.1086, 0.0636), 0.0627, "shell"),
+        ((0.0002, -0.1132, 0.0012), (0.0003, -0.1571, -0.0001), 0.0589, "shell"),
+    ],
+    "link3": [
+        ((-0.0005, -0.0005, -0.092), (0.004, 0.0097, -0.0545), 0.0482, "shell"),
+        ((0.0524, -0.0592, -0.0), (0.0512, 0.0291, 0.0004), 0.0473, "joint"),
+        ((0.0061, 0.0169, -0.039), (0.0343, 0.0379, 0.006), 0.048, "shell"),
+    ],
+    "link4": [
+        ((0.0214, -0.0031, 0.073), (0.0751, -0.082, 0.0425), 0.0692, "shell"),
+        ((0.078, -0.0783, -0.0002), (0.0775, -0.1683, 0.0003), 0.0467, "shell"),
+    ],
+    "link5": [
+        ((-0.0001, -0.0085, -0.1733), (0.0006, 0.0661, -0.0369), 0.049, "shell"),
+        ((-0.0007, 0.0113, 0.0), (-0.0007, 0.0629, -0.0015), 0.0435, "joint"),
+    ],
+    "link6": [
+        ((0.0569, 0.0001, 0.0), (-0.0064, -0.0, 0.0175), 0.0466, "shell"),
+        ((0.076, -0.0125, 0.0), (0.076, 0.062, 0.0), 0.0421, "joint"),
+    ],
+    "link7": [
+        ((0.0032, -0.0186, -0.029), (0.0, 0.0, -0.014), 0.0437, "flange"),
+    ],
 }
 
+# Visual materials by role: xArm links are white/silver, joint housings dark grey, flange black.
 COLOURS = {
-    "link_base": ("white", "0.92 0.92 0.92 1"),
-    "link1": ("white", "0.92 0.92 0.92 1"),
-    "link2": ("grey", "0.55 0.57 0.60 1"),
-    "link3": ("white", "0.92 0.92 0.92 1"),
-    "link4": ("grey", "0.55 0.57 0.60 1"),
-    "link5": ("white", "0.92 0.92 0.92 1"),
-    "link6": ("grey", "0.55 0.57 0.60 1"),
-    "link7": ("black", "0.15 0.15 0.15 1"),
+    "shell": ("xarm_white", "0.90 0.91 0.92 1"),
+    "joint": ("xarm_dark_grey", "0.30 0.31 0.33 1"),
+    "flange": ("xarm_black", "0.08 0.08 0.08 1"),
 }
 
 MASS = {"link_base": 2.7, "link1": 2.4, "link2": 1.7, "link3": 1.3,
         "link4": 1.6, "link5": 1.2, "link6": 1.0, "link7": 0.4}
 
 
-def _capsule_origin(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, tuple[float, float, float], float]:
+def _capsule_origin(a: np.ndarray,
+                    b: np.ndarray) -> tuple[np.ndarray, tuple[float, float, float], float]:
     """Centre, URDF rpy that maps local z onto b - a, and cylinder length."""
     axis = b - a
     length = float(np.linalg.norm(axis))
@@ -59,7 +82,8 @@ def _capsule_origin(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, tuple[flo
     if length < 1e-12:
         return centre, (0.0, 0.0, 0.0), 0.0
     u = axis / length
-    # Rotation z -> u as R = Rz(yaw) Ry(pitch): u = (cos yaw sin pitch, sin yaw sin pitch, cos pitch).
+    # Rotation z -> u as R = Rz(yaw) Ry(pitch):
+    # u = (cos yaw sin pitch, sin yaw sin pitch, cos pitch).
     pitch = math.acos(max(-1.0, min(1.0, u[2])))
     yaw = math.atan2(u[1], u[0]) if abs(math.sin(pitch)) > 1e-12 else 0.0
     return centre, (0.0, pitch, yaw), length
@@ -70,14 +94,16 @@ def _fmt(v: object) -> str:
 
 
 def _link(name: str) -> str:
-    colour, rgba = COLOURS[name]
+    # Keep the inertial origin at identity: PyBullet's getCollisionShapeData reports collision
+    # frames relative to the inertial frame, and the loader takes them as link frames.
     parts = [f'  <link name="{name}">',
              "    <inertial>",
              '      <origin xyz="0 0 0" rpy="0 0 0"/>',
              f'      <mass value="{MASS[name]}"/>',
              '      <inertia ixx="0.005" ixy="0" ixz="0" iyy="0.005" iyz="0" izz="0.005"/>',
              "    </inertial>"]
-    for a, b, r in CAPSULES[name]:
+    for a, b, r, role in CAPSULES[name]:
+        colour, rgba = COLOURS[role]
         centre, rpy, length = _capsule_origin(np.array(a), np.array(b))
         geom = f'<capsule radius="{r!r}" length="{length!r}"/>'
         origin = f'<origin xyz="{_fmt(centre)}" rpy="{_fmt(rpy)}"/>'
