@@ -192,7 +192,7 @@ def baseline(config: Mapping[str, Any], taskset: PathLike, output: PathLike) -> 
     lower, upper = space.bounds
 
     def score(rho: np.ndarray) -> float:
-        return mmc_design_score(robot, rho, P, C, env, settings).score
+        return mmc_design_score(robot, rho, P, C, env, settings, lazy=True).score
 
     start = time.perf_counter()
     result = baseline_search(score, lower, upper, restarts=int(b["restarts"]),
