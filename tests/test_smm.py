@@ -127,3 +127,23 @@ def test_masks_are_consistent(robot, rng):
                           & smm.obstacle_free)
     assert np.all(smm.arc_weight >= 0) and np.all(np.isfinite(smm.mu))
     assert np.allclose(smm.mu, robot.manipulability(smm.q), rtol=1e-10, atol=1e-14)
+
+
+def test_compiled_and_numpy_backends_agree(robot_tool):
+    from smmdesign.environment import Box, ground
+
+    rng = np.random.default_rng(99)
+    q = robot_tool.random_configurations(8, rng)
+    obstacles = [ground().expressed_in(np.array([[1.0, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0.2],
+                                                 [0, 0, 0, 1]])),
+                 Box(np.array([0.3, 0.0, 0.1]), np.array([0.1, 0.1, 0.1]))]
+    fast = compute_smm_batch(robot_tool, robot_tool.fk(q), 1.0, 0.05, obstacles, backend="numba")
+    ref = compute_smm_batch(robot_tool, robot_tool.fk(q), 1.0, 0.05, obstacles, backend="numpy")
+    assert len(fast) == len(ref) > 0
+    assert np.abs(angle_diff(fast.q, ref.q)).max() < 1e-9
+    for name in ("target", "branch", "component", "within_limits", "self_collision_free",
+                 "obstacle_free", "feasible"):
+        assert np.array_equal(getattr(fast, name), getattr(ref, name)), name
+    assert np.allclose(fast.mu, ref.mu, rtol=1e-9, atol=1e-14)
+    assert np.allclose(fast.arc_weight, ref.arc_weight, rtol=1e-9, atol=1e-12)
+    assert 0 < fast.feasible.sum() < len(fast)

@@ -84,6 +84,7 @@ class PyBulletArm:
         body = pb.createMultiBody(0, shape, basePosition=list(center),
                                   baseOrientation=list(orientation_xyzw),
                                   physicsClientId=self.client)
+        pb.changeDynamics(body, -1, collisionMargin=0.0, physicsClientId=self.client)  # sharp box
         self._obstacle_bodies.append(body)
         return body
 

@@ -1,0 +1,59 @@
+"""SMM cache: layout, round trip and refusals."""
+
+import h5py
+import numpy as np
+import pytest
+
+from smmdesign.environment import Environment, Ridge
+from smmdesign.errors import ArtifactError
+from smmdesign.metric import SmmSettings, evaluate_design
+from smmdesign.smm import read_smm_cache, write_smm_cache
+from smmdesign.task import generate_taskset
+
+
+@pytest.fixture(scope="module")
+def cache_file(tmp_path_factory, robot_tool):
+    tasks = generate_taskset(Ridge(), 4, seed=3)
+    rho = np.array([0.3, 0.2, 0.5, 90.0, 25.0])
+    settings = SmmSettings(2.0, 0.1)
+    ev = evaluate_design(robot_tool, rho, tasks.P, tasks.C, Environment(), settings, record=True)
+    path = tmp_path_factory.mktemp("smm") / "cache.h5"
+    write_smm_cache(path, ev, rho, settings, robot_tool)
+    return path, ev
+
+
+def test_round_trip_keeps_every_sample(cache_file, robot_tool):
+    path, ev = cache_file
+    data = read_smm_cache(path)
+    assert data["attrs"]["complete"] and data["attrs"]["robot_model_hash"] == robot_tool.model_hash
+    assert data["attrs"]["md"] == pytest.approx(ev.md)
+    for arm in range(2):
+        g = data[f"arm{arm}"]
+        smm = ev.smm[arm]
+        assert np.array_equal(g["q"], smm.q) and np.array_equal(g["stage"], smm.stage)
+        assert np.array_equal(g["feasible"], smm.feasible)
+        assert np.allclose(g["target_md"], ev.target_md[:, arm])
+        assert g["q"].shape == (len(smm), 7) and g["mu"].shape == (len(smm),)
+    assert np.array_equal(data["pairs"]["success"], ev.reachable.all(axis=1))
+    assert not list(path.parent.glob("*.tmp"))
+
+
+def test_refuses_incomplete_and_foreign_files(cache_file, tmp_path):
+    path, _ = cache_file
+    bad = tmp_path / "bad.h5"
+    bad.write_bytes(path.read_bytes())
+    with h5py.File(bad, "a") as f:
+        f.attrs["complete"] = False
+    with pytest.raises(ArtifactError, match="incomplete"):
+        read_smm_cache(bad)
+    with h5py.File(bad, "a") as f:
+        f.attrs["complete"] = True
+        f.attrs["schema_version"] = 99
+    with pytest.raises(ArtifactError, match="schema_version"):
+        read_smm_cache(bad)
+    text = tmp_path / "text.h5"
+    text.write_text("not hdf5")
+    with pytest.raises(ArtifactError, match="not an HDF5"):
+        read_smm_cache(text)
+    with pytest.raises(ArtifactError, match="does not exist"):
+        read_smm_cache(tmp_path / "missing.h5")
