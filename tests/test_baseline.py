@@ -191,3 +191,16 @@ def test_search_argument_validation():
         baseline_search(_bowl, LOWER, UPPER, method="BFGS")
     with pytest.raises(SmmDesignError, match="finite"):
         baseline_search(lambda rho: float("nan"), LOWER, UPPER, restarts=1)
+
+
+def _bumpy(rho):
+    return float(-np.sum((rho - 0.3) ** 2) + 0.05 * np.cos(7 * rho).sum())
+
+
+def test_parallel_restarts_give_the_sequential_result():
+    lower, upper = np.zeros(3), np.ones(3)
+    one = baseline_search(_bumpy, lower, upper, restarts=4, seed=5, max_evals_per_restart=12)
+    two = baseline_search(_bumpy, lower, upper, restarts=4, seed=5, max_evals_per_restart=12,
+                          threads=2)
+    assert np.array_equal(one.rho, two.rho) and one.objective == two.objective
+    assert one.history == two.history

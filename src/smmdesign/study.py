@@ -177,28 +177,52 @@ def expert(config: Mapping[str, Any], output: PathLike) -> None:
                       note="hand-chosen design; evaluated by the smm rule like the others")
 
 
-def baseline(config: Mapping[str, Any], taskset: PathLike, output: PathLike) -> None:
+class MMCObjective:
+    """Picklable baseline score: rho -> Σ min(μ) of the MMC controller's final configurations."""
+
+    def __init__(self, config: Mapping[str, Any], P: np.ndarray, C: np.ndarray) -> None:
+        self.config = json.loads(json.dumps(config))
+        self.P, self.C = P, C
+        self._parts: tuple[Any, Any, Any] | None = None
+
+    def __getstate__(self) -> dict[str, Any]:
+        return {**self.__dict__, "_parts": None}
+
+    def __call__(self, rho: np.ndarray) -> float:
+        from smmdesign.optimize.baseline import mmc_design_score
+
+        if self._parts is None:
+            self._parts = (load_robot(self.config), load_environment(self.config),
+                           mmc_settings(self.config))
+        robot, env, settings = self._parts
+        return mmc_design_score(robot, rho, self.P, self.C, env, settings, lazy=True).score
+
+
+def mmc_settings(config: Mapping[str, Any]) -> Any:
+    """MMCSettings of `baseline.controller`."""
+    from smmdesign.optimize.mmc import MMCSettings
+
+    ctrl = config["baseline"]["controller"]
+    return MMCSettings(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in ctrl.items()})
+
+
+def baseline(config: Mapping[str, Any], taskset: PathLike, output: PathLike,
+             threads: int = 1) -> None:
     """Rule baseline: MMC-scored local design search with random restarts -> B.json."""
     from smmdesign.design import SearchSpace, write_design_json
     from smmdesign.optimize.baseline import baseline_search, mmc_design_score
-    from smmdesign.optimize.mmc import MMCSettings
 
     P, C = read_targets(taskset)
-    robot, env = load_robot(config), load_environment(config)
+    robot, env, settings = load_robot(config), load_environment(config), mmc_settings(config)
     b = config["baseline"]
-    ctrl = {k: (tuple(v) if isinstance(v, list) else v) for k, v in b["controller"].items()}
-    settings = MMCSettings(**ctrl)
     space = SearchSpace.from_config(config["design"]["space"])
     lower, upper = space.bounds
 
-    def score(rho: np.ndarray) -> float:
-        return mmc_design_score(robot, rho, P, C, env, settings, lazy=True).score
-
     start = time.perf_counter()
-    result = baseline_search(score, lower, upper, restarts=int(b["restarts"]),
-                             seed=int(b["seed"]),
+    result = baseline_search(MMCObjective(config, P, C), lower, upper,
+                             restarts=int(b["restarts"]), seed=int(b["seed"]),
                              max_evals_per_restart=int(b["max_evals_per_restart"]),
-                             method=str(b["method"]))
+                             method=str(b["method"]), threads=threads)
     seconds = time.perf_counter() - start
     final = mmc_design_score(robot, result.rho, P, C, env, settings)
     write_design_json(output, "B", result.rho, result.objective, result.evaluations, seconds,

@@ -42,6 +42,7 @@ rule baseline:
         "logs/designs/B.log",
     benchmark:
         "benchmarks/designs/B.tsv"
+    threads: 2
     conda:
         "../envs/smmdesign.yaml"
     script:

@@ -155,23 +155,56 @@ def _initial_simplex(u0: np.ndarray) -> np.ndarray:
     return np.vstack([u0, u0 + np.diag(steps)])
 
 
+def _run_restart(score_fn: Callable[[np.ndarray], float], lower: np.ndarray,
+                 upper: np.ndarray, u0: np.ndarray, budget: int, method: str,
+                 restart: int) -> list[dict[str, Any]]:
+    """One bounded local search from u0 (unit-cube coordinates); its evaluations in order."""
+    width = upper - lower
+    history: list[dict[str, Any]] = []
+
+    def objective(u: np.ndarray) -> float:
+        if len(history) >= budget:
+            raise _BudgetExhausted
+        rho = lower + np.clip(u, 0.0, 1.0) * width
+        score = float(score_fn(rho.copy()))
+        if not np.isfinite(score):
+            raise SmmDesignError(f"score_fn returned {score!r} at rho={rho.tolist()}; "
+                                 f"scores must be finite")
+        history.append({"restart": restart, "rho": rho.tolist(), "score": score})
+        return -score
+
+    options: dict[str, Any] = {"maxfev": budget}
+    if method == "Nelder-Mead":
+        options["initial_simplex"] = _initial_simplex(u0)
+    try:
+        minimize(objective, u0, method=method, bounds=[(0.0, 1.0)] * lower.size,
+                 options=options)
+    except _BudgetExhausted:
+        pass
+    return history
+
+
 def baseline_search(score_fn: Callable[[np.ndarray], float], lower: np.ndarray,
                     upper: np.ndarray, restarts: int = 20, seed: int = 0,
-                    max_evals_per_restart: int = 15, method: str = "Powell") -> BaselineResult:
+                    max_evals_per_restart: int = 15, method: str = "Powell",
+                    threads: int = 1) -> BaselineResult:
     """Maximise a design score with a bounded local optimizer from random restarts.
 
-    Each restart draws its initial design uniformly within the bounds (seeded Generator) and
-    runs scipy.optimize.minimize on −score in coordinates scaled to the unit cube, stopped after
-    max_evals_per_restart score evaluations. The best design over all evaluations is kept.
+    Each restart draws its initial design uniformly within the bounds (seeded Generator, all
+    drawn up front) and runs scipy.optimize.minimize on −score in coordinates scaled to the
+    unit cube, stopped after max_evals_per_restart score evaluations. The best design over all
+    evaluations is kept (the first one in restart order on ties), so the result does not depend
+    on `threads`.
 
     Args:
-        score_fn: Design (d,) -> score (finite; larger is better).
+        score_fn: Design (d,) -> score (finite; larger is better); picklable when threads > 1.
         lower: Lower bounds (d,).
         upper: Upper bounds (d,).
         restarts: Number of random initial designs (≥ 1).
         seed: Seed of the initial designs.
         max_evals_per_restart: Score evaluations per restart (≥ 1).
         method: "Powell" or "Nelder-Mead".
+        threads: Restarts run in this many worker processes.
 
     Returns:
         The best design, its score, the evaluation count and the full history.
@@ -180,37 +213,24 @@ def baseline_search(score_fn: Callable[[np.ndarray], float], lower: np.ndarray,
     upper = np.asarray(upper, dtype=float)
     _check_search_args(lower, upper, restarts, max_evals_per_restart, method)
     rng = np.random.default_rng(seed)
-    width = upper - lower
+    starts = [rng.random(lower.size) for _ in range(restarts)]
+    args = [(score_fn, lower, upper, u0, max_evals_per_restart, method, r)
+            for r, u0 in enumerate(starts)]
+    if threads > 1 and restarts > 1:
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(max_workers=min(threads, restarts),
+                                 mp_context=multiprocessing.get_context("spawn")) as pool:
+            runs = list(pool.map(_run_restart, *zip(*args, strict=True)))
+    else:
+        runs = [_run_restart(*a) for a in args]
     history: list[dict[str, Any]] = []
-    best_rho, best_score = lower + 0.5 * width, -np.inf
-
-    for restart in range(restarts):
-        u0 = rng.random(lower.size)
-        used = 0
-
-        def objective(u: np.ndarray, restart: int = restart) -> float:
-            nonlocal used, best_rho, best_score
-            if used >= max_evals_per_restart:
-                raise _BudgetExhausted
-            used += 1
-            rho = lower + np.clip(u, 0.0, 1.0) * width
-            score = float(score_fn(rho.copy()))
-            if not np.isfinite(score):
-                raise SmmDesignError(f"score_fn returned {score!r} at rho={rho.tolist()}; "
-                                     f"scores must be finite")
-            if score > best_score:
-                best_rho, best_score = rho, score
-            history.append({"restart": restart, "evaluation": len(history),
-                            "rho": rho.tolist(), "score": score, "best": best_score})
-            return -score
-
-        options: dict[str, Any] = {"maxfev": max_evals_per_restart}
-        if method == "Nelder-Mead":
-            options["initial_simplex"] = _initial_simplex(u0)
-        try:
-            minimize(objective, u0, method=method, bounds=[(0.0, 1.0)] * lower.size,
-                     options=options)
-        except _BudgetExhausted:
-            pass
+    best_rho, best_score = lower + 0.5 * (upper - lower), -np.inf
+    for run in runs:
+        for entry in run:
+            if entry["score"] > best_score:
+                best_rho, best_score = np.asarray(entry["rho"]), entry["score"]
+            history.append({**entry, "evaluation": len(history), "best": best_score})
     return BaselineResult(rho=np.asarray(best_rho, dtype=float), objective=float(best_score),
                           evaluations=len(history), history=history)

@@ -1,0 +1,224 @@
+"""Benchmark: `python -m smmdesign.bench [--quick] [--json] [--convergence]`.
+
+Measures, in one process, the SMM throughput, one design evaluation of the paper's task on the
+fast path, the same evaluation through a PyBullet reference path on the same samples (time and
+agreement), their ratio, and one MMC-baseline design evaluation. Numbers are ratios against a
+reference measured in the same run; nothing here is asserted in tests.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import time
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+import pybullet as pb
+
+from smmdesign.environment import Environment, HalfSpace
+from smmdesign.metric import SmmSettings, evaluate_design
+from smmdesign.robot import Robot, load_xarm7
+from smmdesign.robot.reference import PyBulletArm
+from smmdesign.smm import SMM, compute_smm_batch
+from smmdesign.smm.filter import MOVING_LINKS, SELF_COLLISION_PAIRS
+from smmdesign.smm.ik import ArmGeometry
+from smmdesign.smm.kernels import ik_kernel
+from smmdesign.task import generate_taskset
+
+PAPER_MD_DESIGN = np.array([0.3, 0.2, 0.5, 90.0, 25.0])
+
+
+def _median_time(fn: Callable[[], Any], repeats: int) -> tuple[float, Any]:
+    times, out = [], None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - start)
+    return float(np.median(times)), out
+
+
+def _cpu() -> str:
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def _halfspace_box(arm: PyBulletArm, h: HalfSpace) -> None:
+    """A 100 m x 100 m x 20 m box whose top face is the half-space's boundary plane."""
+    z = h.normal
+    x = np.cross(z, [1.0, 0.0, 0.0] if abs(z[0]) < 0.9 else [0.0, 1.0, 0.0])
+    x /= np.linalg.norm(x)
+    rot = np.column_stack([x, np.cross(z, x), z])
+    quat = _quat_xyzw(rot)
+    arm.add_box(z * (h.offset - 10.0), np.array([50.0, 50.0, 10.0]), quat)
+
+
+def _quat_xyzw(rot: np.ndarray) -> tuple[float, float, float, float]:
+    w = np.sqrt(max(1.0 + np.trace(rot), 1e-12)) / 2
+    return ((rot[2, 1] - rot[1, 2]) / (4 * w), (rot[0, 2] - rot[2, 0]) / (4 * w),
+            (rot[1, 0] - rot[0, 1]) / (4 * w), w)
+
+
+def pybullet_filter(robot: Robot, smm: SMM, halfspaces: list[HalfSpace]
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """Feasibility and μ of every sample, one configuration at a time through PyBullet."""
+    feasible = np.zeros(len(smm), dtype=bool)
+    mu = np.zeros(len(smm))
+    with PyBulletArm(robot) as arm:
+        for h in halfspaces:
+            _halfspace_box(arm, h)
+        lo, hi = robot.joint_limits[:, 0], robot.joint_limits[:, 1]
+        for k, q in enumerate(smm.q):
+            mu[k] = arm.manipulability(q)
+            if np.any(q < lo) or np.any(q > hi):
+                continue
+            if arm.self_clearance(q, SELF_COLLISION_PAIRS, distance=0.02) <= 0.0:
+                continue
+            feasible[k] = arm.obstacle_clearance(q, MOVING_LINKS, distance=0.02) > 0.0
+    return feasible, mu
+
+
+def _criteria(smm: SMM, feasible: np.ndarray, mu: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    n = smm.n_targets
+    t, w = smm.target[feasible], smm.arc_weight[feasible]
+    length = np.bincount(t, w, n)
+    md = np.where(length > 0, np.bincount(t, mu[feasible] * w, n) / np.maximum(length, 1e-300),
+                  0.0)
+    m = np.zeros(n)
+    np.maximum.at(m, t, mu[feasible])
+    return md, m
+
+
+def smm_throughput(robot: Robot, n_targets: int, seed: int = 0) -> dict[str, float]:
+    """IK candidates/s of the closed form and filtered configurations/s of the whole sweep."""
+    rng = np.random.default_rng(seed)
+    poses = robot.fk(robot.random_configurations(n_targets, rng))
+    geom = ArmGeometry.from_robot(robot)
+    flange = poses.copy()
+    flange[:, :3, 3] -= poses[:, :3, :3] @ robot.tool_offset
+    reps = 2000
+    fl = np.repeat(flange, reps // n_targets + 1, axis=0)[:reps * 10]
+    q7 = rng.uniform(-np.pi, np.pi, fl.shape[0])
+    ik_kernel(fl[:10], q7[:10], *geom.kernel_args())
+    t_ik, _ = _median_time(lambda: ik_kernel(fl, q7, *geom.kernel_args()), 3)
+    compute_smm_batch(robot, poses[:2])
+    t_smm, smm = _median_time(lambda: compute_smm_batch(robot, poses, geometry=geom), 3)
+    return {"smm_candidates_per_s": 8 * fl.shape[0] / t_ik, "configs_per_s": len(smm) / t_smm,
+            "smm_batch_s": t_smm, "smm_batch_targets": n_targets,
+            "smm_ms_per_target": 1e3 * t_smm / n_targets}
+
+
+def run(quick: bool = False) -> dict[str, Any]:
+    """All measurements as a dict (keys documented in the README)."""
+    import numba
+
+    robot = load_xarm7(tool_offset=(0.0, 0.0, 0.172))
+    env = Environment()
+    tasks = generate_taskset(env.ridge, 20, seed=0)
+    settings = SmmSettings()
+    out: dict[str, Any] = {"cpu": _cpu(), "numpy": np.__version__, "numba": numba.__version__,
+                           "pybullet_api": pb.getAPIVersion(), "threads": 1, "quick": quick}
+    out.update(smm_throughput(robot, 40))
+    geom = ArmGeometry.from_robot(robot)
+    evaluate_design(robot, PAPER_MD_DESIGN, tasks.P, tasks.C, env, settings, geometry=geom)
+    t_eval, ev = _median_time(lambda: evaluate_design(robot, PAPER_MD_DESIGN, tasks.P, tasks.C,
+                                                      env, settings, record=True,
+                                                      geometry=geom), 3 if quick else 7)
+    out["design_eval_s"] = t_eval
+    out["design_eval_samples"] = int(sum(len(s) for s in ev.smm))
+    # The PyBullet path: the same closed-form samples, then per-configuration PyBullet checks.
+    from smmdesign.design import base_poses
+
+    bases = base_poses(PAPER_MD_DESIGN)
+    start = time.perf_counter()
+    equal = True
+    worst = 0.0
+    checked = 0
+    for arm, smm in enumerate(ev.smm):
+        targets = np.arange(smm.n_targets)
+        if quick:  # three reachable targets of each arm
+            targets = np.flatnonzero(ev.reachable[:, arm])[:3]
+            smm = _subset(smm, np.isin(smm.target, targets))
+        checked += len(smm)
+        halfspaces = [o.expressed_in(bases[arm]) for o in env.filter_obstacles()
+                      if isinstance(o, HalfSpace)]
+        feasible, mu = pybullet_filter(robot, smm, halfspaces)
+        md, m = _criteria(smm, feasible, mu)
+        equal &= bool(np.array_equal(feasible, smm.feasible))
+        worst = max(worst, float(np.abs(md - ev.target_md[:, arm])[targets].max()),
+                    float(np.abs(m - ev.target_m[:, arm])[targets].max()))
+    t_pb = time.perf_counter() - start
+    frac = checked / max(out["design_eval_samples"], 1)
+    out["pybullet_checked_samples"] = checked
+    out["pybullet_filter_s"] = t_pb / frac  # extrapolated to all samples in --quick
+    out["pybullet_design_eval_s"] = out["pybullet_filter_s"] + t_eval  # + the shared sweep
+    out["speedup_vs_pybullet"] = out["pybullet_design_eval_s"] / t_eval
+    out["verdicts_equal"] = bool(equal and worst <= 1e-9)
+    out["metrics_max_abs_diff"] = worst
+    from smmdesign.optimize.baseline import mmc_design_score
+
+    t_mmc, _ = _median_time(lambda: mmc_design_score(robot, PAPER_MD_DESIGN, tasks.P, tasks.C,
+                                                      env), 1 if quick else 3)
+    out["mmc_design_eval_s"] = t_mmc
+    return out
+
+
+def _subset(smm: SMM, keep: np.ndarray) -> SMM:
+    fields = ("q", "target", "branch", "component", "within_limits", "self_collision_free",
+              "obstacle_free", "feasible", "mu", "arc_weight")
+    return SMM(**{f: getattr(smm, f)[keep] for f in fields}, n_targets=smm.n_targets)
+
+
+def convergence(n_targets: int = 50, seed: int = 0) -> list[dict[str, float]]:
+    """MD of random targets against the sweep step and the refinement gap."""
+    robot = load_xarm7(tool_offset=(0.0, 0.0, 0.172))
+    rng = np.random.default_rng(seed)
+    poses = robot.fk(robot.random_configurations(n_targets, rng))
+    from smmdesign.metric import manipulability_density
+
+    def md(step: float, gap: float) -> tuple[np.ndarray, float, int]:
+        start = time.perf_counter()
+        smm = compute_smm_batch(robot, poses, step, gap)
+        return manipulability_density(smm), time.perf_counter() - start, len(smm)
+
+    ref, _, _ = md(0.05, 0.005)
+    rows = []
+    for step, gap in [(2.0, 0.02), (1.0, 0.02), (0.5, 0.02), (0.25, 0.02), (0.1, 0.02),
+                      (0.5, 0.2), (0.5, 0.1), (0.5, 0.05), (0.5, 0.01)]:
+        value, seconds, n = md(step, gap)
+        ok = ref > 0
+        rel = np.abs(value[ok] - ref[ok]) / ref[ok]
+        rows.append({"step_deg": step, "max_gap_rad": gap, "mean_rel_err": float(rel.mean()),
+                     "max_rel_err": float(rel.max()), "samples_per_target": n / n_targets,
+                     "seconds": seconds})
+    return rows
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command line entry point."""
+    p = argparse.ArgumentParser(prog="python -m smmdesign.bench", description=__doc__)
+    p.add_argument("--quick", action="store_true", help="fewer repetitions, PyBullet on 3 pairs")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--convergence", action="store_true", help="MD against step and gap")
+    args = p.parse_args(argv)
+    result: Any = convergence() if args.convergence else run(args.quick)
+    if args.json:
+        print(json.dumps(result, indent=2, sort_keys=True))
+    elif args.convergence:
+        for row in result:
+            print("  ".join(f"{k} {v:.4g}" for k, v in row.items()))
+    else:
+        for k, v in result.items():
+            print(f"{k:28s} {v}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
