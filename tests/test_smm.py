@@ -52,7 +52,7 @@ def _continuation_lengths(robot, q0: np.ndarray, h: float = 0.004, max_steps: in
     tangent = np.linalg.svd(jac)[2][:, -1]
     length = np.zeros(n)
     done = np.zeros(n, dtype=bool)
-    for step in range(max_steps):
+    for _ in range(max_steps):
         active = ~done
         if not active.any():
             break

@@ -8,7 +8,6 @@ import sys
 import warnings
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
@@ -60,11 +59,11 @@ def _inspect(args: argparse.Namespace) -> int:
 
 
 def _render(args: argparse.Namespace) -> int:
+    import tempfile
+
     from smmdesign.config import load_config
     from smmdesign.design import write_design_json
     from smmdesign.study import evaluate, render
-
-    import tempfile
 
     rho = _parse_design(args.design)
     config = load_config(args.config)

@@ -1,4 +1,4 @@
-"""Exceptions of smmdesign: one base class, specific subclasses with messages that name the value."""
+"""Exceptions of smmdesign: one base class; subclasses whose messages name the value."""
 
 from __future__ import annotations
 
@@ -16,4 +16,4 @@ class RobotModelError(SmmDesignError):
 
 
 class ArtifactError(SmmDesignError):
-    """An artifact (task set, SMM cache, design file) is malformed, incomplete or of another schema."""
+    """An artifact (task set, SMM cache, design file) is malformed, incomplete or foreign."""

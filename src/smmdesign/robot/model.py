@@ -156,12 +156,22 @@ def connect_direct() -> int:
     return pb.connect(pb.DIRECT)
 
 
+def _inertial_frame(client: int, body: int, link: int) -> np.ndarray:
+    """Pose of a link's inertial (centre of mass) frame in its link frame (-1 = base)."""
+    info = pb.getDynamicsInfo(body, link, physicsClientId=client)
+    out = np.eye(4)
+    out[:3, :3] = _quat_to_matrix(info[4])
+    out[:3, 3] = info[3]
+    return out
+
+
 def _read_model(client: int, body: int, tool_offset: np.ndarray) -> dict[str, object]:
     n = pb.getNumJoints(body, physicsClientId=client)
     revolute = [j for j in range(n)
                 if pb.getJointInfo(body, j, physicsClientId=client)[2] == pb.JOINT_REVOLUTE]
     if len(revolute) != N_JOINTS or revolute != list(range(N_JOINTS)):
-        raise RobotModelError(f"expected 7 revolute joints first in the chain, found {len(revolute)}")
+        raise RobotModelError(f"expected 7 revolute joints first in the chain, found "
+                              f"{len(revolute)}")
     limits = np.zeros((N_JOINTS, 2))
     fixed = np.tile(np.eye(4), (N_JOINTS, 1, 1))
     names = [pb.getBodyInfo(body, physicsClientId=client)[0].decode()]
@@ -171,9 +181,12 @@ def _read_model(client: int, body: int, tool_offset: np.ndarray) -> dict[str, ob
         if not np.allclose(info[13], (0.0, 0.0, 1.0), atol=1e-12):
             raise RobotModelError(f"joint {j + 1} axis {info[13]} is not the local z axis")
         names.append(info[12].decode())
-        # PyBullet reports the joint frame orientation inverted; checked against FK below.
-        fixed[j, :3, :3] = _quat_to_matrix(info[15]).T
-        fixed[j, :3, 3] = info[14]
+        # PyBullet gives the joint frame in the parent's inertial frame, with the orientation
+        # inverted; both are undone here and checked against PyBullet's FK below.
+        joint_in_com = np.eye(4)
+        joint_in_com[:3, :3] = _quat_to_matrix(info[15]).T
+        joint_in_com[:3, 3] = info[14]
+        fixed[j] = _inertial_frame(client, body, j - 1) @ joint_in_com
     if not np.all(limits[:, 0] < limits[:, 1]):
         raise RobotModelError(f"joint limits must satisfy lower < upper, got {limits.tolist()}")
     caps: list[tuple[int, np.ndarray, np.ndarray, float]] = []
@@ -182,8 +195,9 @@ def _read_model(client: int, body: int, tool_offset: np.ndarray) -> dict[str, ob
             if shape[2] != pb.GEOM_CAPSULE:
                 raise RobotModelError(f"link {names[link + 1]}: collision shapes must be capsules")
             length, radius = shape[3][0], shape[3][1]
-            rot = _quat_to_matrix(shape[6])
-            centre = np.asarray(shape[5], dtype=float)
+            com = _inertial_frame(client, body, link)  # shapes are given in the inertial frame
+            rot = com[:3, :3] @ _quat_to_matrix(shape[6])
+            centre = com[:3, :3] @ np.asarray(shape[5], dtype=float) + com[:3, 3]
             half = rot[:, 2] * length / 2
             caps.append((link + 1, centre - half, centre + half, float(radius)))
     capsules = Capsules(
@@ -210,7 +224,8 @@ def load_xarm7(urdf_path: str | Path | None = None,
     path = Path(urdf_path) if urdf_path is not None else default_urdf()
     offset = np.asarray(tool_offset, dtype=float)
     if offset.shape != (3,) or not np.all(np.isfinite(offset)):
-        raise RobotModelError(f"tool_offset must be a finite 3-vector in metres, got {tool_offset!r}")
+        raise RobotModelError(f"tool_offset must be a finite 3-vector in metres, got "
+                              f"{tool_offset!r}")
     if not path.is_file():
         raise RobotModelError(f"robot URDF {str(path)!r} does not exist")
     text = path.read_bytes()

@@ -1,4 +1,4 @@
-"""The Filter stage: joint limits, self-collision and obstacle collision of sampled configurations."""
+"""The Filter stage: joint limits, self-collision and obstacle collision of configurations."""
 
 from __future__ import annotations
 
