@@ -158,10 +158,10 @@ def test_tasks_and_expert_rules(tmp_path: Path) -> None:
     d = cfg["tasks"]["peduncle_offset"]
     np.testing.assert_allclose(train.C[:, :3, 3], train.P[:, :3, 3] + d * train.P[:, :3, 1],
                                atol=1e-12)
-    study.expert(cfg, tmp_path / "E.json")
+    study.expert(cfg, tmp_path / "train.h5", tmp_path / "E.json")
     design = read_design_json(tmp_path / "E.json")
     np.testing.assert_allclose(design["rho"], [0.175, 0.35, 0.4, 0.0, 0.0])
-    assert design["method"] == "E"
+    assert design["method"] == "E" and design["objective"] == design["md"] >= 0.0
 
 
 def test_logged_sends_errors_to_the_log(tmp_path: Path) -> None:

@@ -168,13 +168,22 @@ def optimize(config: Mapping[str, Any], metric: str, taskset: PathLike, design: 
              result.best_value)
 
 
-def expert(config: Mapping[str, Any], output: PathLike) -> None:
-    """Rule expert: the expert's design E from `design.expert` -> results/designs/E.json."""
+def expert(config: Mapping[str, Any], taskset: PathLike, output: PathLike) -> None:
+    """Rule expert: the expert's design E from `design.expert` -> results/designs/E.json.
+
+    Its objective is MD (τ_MD / N) on the training set, like the PSO runs' objective for MD.
+    """
     from smmdesign.design import rho_from_dict, write_design_json
+    from smmdesign.metric import evaluate_design
 
     rho = rho_from_dict(config["design"]["expert"])
-    write_design_json(output, "E", rho, objective=0.0, evaluations=0, seconds=0.0,
-                      note="hand-chosen design; evaluated by the smm rule like the others")
+    P, C = read_targets(taskset)
+    start = time.perf_counter()
+    ev = evaluate_design(load_robot(config), rho, P, C, load_environment(config),
+                         smm_settings(config))
+    write_design_json(output, "E", rho, objective=float(ev.md), evaluations=1,
+                      seconds=time.perf_counter() - start, objective_metric="MD",
+                      **_summary_numbers(ev), note="hand-chosen design (the paper's expert)")
 
 
 class MMCObjective:

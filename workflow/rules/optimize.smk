@@ -23,6 +23,8 @@ rule optimize:
 
 
 rule expert:
+    input:
+        taskset="results/tasks/train.h5",
     output:
         "results/designs/E.json",
     log:
