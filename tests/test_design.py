@@ -348,3 +348,17 @@ def test_extra_obstacles_count_for_the_shoulders(robot):
     assert clear["obstacles"] < 0 and clear["ridge"] > 0 and clear["ground"] > 0
     assert shoulder_feasible(robot, EXPERT, env) is False
     assert np.isinf(shoulder_clearances(robot, EXPERT, env_mod.Environment())["obstacles"])
+
+
+def test_shoulder_box_shortcut_keeps_the_verdict():
+    """The bounding-box shortcut of shoulder_feasible gives the exact clearances' verdict."""
+    from smmdesign.design import SearchSpace, shoulder_clearances, shoulder_feasible
+    from smmdesign.environment import Environment
+    from smmdesign.robot import load_xarm7
+
+    robot, env = load_xarm7(), Environment()
+    space = SearchSpace.paper()
+    rhos = space.sample(300, np.random.default_rng(8))
+    exact = np.all(np.stack(list(shoulder_clearances(robot, rhos, env).values())) > 0, axis=0)
+    fast = np.array([shoulder_feasible(robot, r, env) for r in rhos])
+    assert np.array_equal(fast, exact) and 0 < exact.mean() < 1

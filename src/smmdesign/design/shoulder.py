@@ -140,8 +140,46 @@ def shoulder_clearances(robot: Robot, rho: np.ndarray, environment: Any) -> dict
     return out
 
 
+def _outside_ridge_box(robot: Robot, rho: np.ndarray, ridge: Any) -> np.ndarray:
+    """True where every immobile capsule is separated from the ridge's bounding box along one
+    of its local axes: then it cannot touch the ridge (a cheap, exact-verdict shortcut)."""
+    caps = immobile_capsules_in_world(robot, rho)
+    a = ridge.to_local(np.concatenate([caps["a0"], caps["a1"]], axis=-2))
+    b = ridge.to_local(np.concatenate([caps["b0"], caps["b1"]], axis=-2))
+    r = np.concatenate([caps["radius"], caps["radius"]])[..., None]
+    low = np.array([-0.5 * ridge.width, -0.5 * ridge.length, 0.0])
+    high = np.array([0.5 * ridge.width, 0.5 * ridge.length, ridge.height])
+    apart = (np.maximum(a, b) + r < low) | (np.minimum(a, b) - r > high)
+    return np.all(apart.any(axis=-1), axis=-1)
+
+
 def shoulder_feasible(robot: Robot, rho: np.ndarray, environment: Any) -> bool | np.ndarray:
-    """True where every immobile-part clearance is > 0: a bool for one design (5,), else (...)."""
-    clear = shoulder_clearances(robot, rho, environment)
+    """True where every immobile-part clearance is > 0: a bool for one design (5,), else (...).
+
+    Same verdict as shoulder_clearances; designs whose shoulders are clearly away from the
+    ridge skip its exact (iterative) distance.
+    """
+    from smmdesign.environment import Ridge
+
+    rho = as_rho(rho)
+    if (np.ndim(rho) == 1 and isinstance(environment.ridge, Ridge)
+            and bool(_outside_ridge_box(robot, rho, environment.ridge))):
+        clear = shoulder_clearances(robot, rho, _WithoutRidge(environment))
+    else:
+        clear = shoulder_clearances(robot, rho, environment)
     ok = np.all(np.stack(list(clear.values())) > 0, axis=0)
     return bool(ok) if np.ndim(ok) == 0 else ok
+
+
+class _WithoutRidge:
+    """An environment view whose ridge is never touched (used after the box shortcut)."""
+
+    def __init__(self, environment: Any) -> None:
+        self.ground = environment.ground
+        self.obstacles = tuple(getattr(environment, "obstacles", ()))
+        self.ridge = _FarAway()
+
+
+class _FarAway:
+    def capsule_clearance(self, a: np.ndarray, b: np.ndarray, radius: Any) -> np.ndarray:
+        return np.full(np.broadcast_shapes(a.shape[:-1], np.shape(radius)), np.inf)
