@@ -183,3 +183,20 @@ def test_qp_failure_is_reported_not_raised(robot, monkeypatch):
     monkeypatch.setattr(mmc, "solve_mmc_qp", lambda *args, **kwargs: None)
     res = mmc_reach(robot, robot.fk(np.array(READY_Q) + 0.2))
     assert not res.success and res.status == "qp_failed" and res.steps == 0
+
+
+def test_batched_reaches_equal_one_at_a_time():
+    from smmdesign.optimize.mmc import MMCSettings, mmc_reach, mmc_reach_many
+    from smmdesign.robot import load_xarm7
+
+    robot = load_xarm7(tool_offset=(0.0, 0.0, 0.172))
+    rng = np.random.default_rng(21)
+    poses = robot.fk(robot.random_configurations(8, rng))
+    poses[3, 0, 3] += 2.0  # unreachable: stalls
+    settings = MMCSettings(gain=2.0)
+    ok, q, mu = mmc_reach_many(robot, poses, settings)
+    for i in range(8):
+        one = mmc_reach(robot, poses[i], settings)
+        assert one.success == ok[i]
+        assert np.allclose(one.q, q[i], atol=1e-9) and one.mu == pytest.approx(mu[i], abs=1e-12)
+    assert not ok[3] and ok.sum() >= 4

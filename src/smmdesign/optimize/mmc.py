@@ -273,7 +273,8 @@ def mmc_reach(robot: Robot, pose_in_base: np.ndarray,
 def mmc_reach_many(robot: Robot, poses_in_base: np.ndarray,
                    settings: MMCSettings | None = None
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Run mmc_reach for every target (one QP per step cannot be batched across targets).
+    """mmc_reach for every target, stepped together: kinematics batched over the targets still
+    moving, one QP per target and step (QPs cannot be batched).
 
     Args:
         robot: The arm.
@@ -283,14 +284,48 @@ def mmc_reach_many(robot: Robot, poses_in_base: np.ndarray,
     Returns:
         success (N,) bool, final configurations q (N, 7) [rad], manipulability mu (N,).
     """
+    settings = settings or MMCSettings()
     poses = _check_pose(poses_in_base, "poses_in_base")
     if poses.ndim != 3:
         raise ConfigError(f"poses_in_base must have shape (N, 4, 4), got {poses.shape}")
     n = poses.shape[0]
+    q = np.tile(_start(robot, settings), (n, 1))
     success = np.zeros(n, dtype=bool)
-    q = np.zeros((n, N_JOINTS))
     mu = np.zeros(n)
-    for i in range(n):
-        res = mmc_reach(robot, poses[i], settings)
-        success[i], q[i], mu[i] = res.success, res.q, res.mu
+    ang_tol = math.radians(settings.ang_tol_deg)
+    best = np.full(n, math.inf)
+    best_step = np.zeros(n, dtype=int)
+    active = np.arange(n)
+    steps = 0
+    while active.size:
+        links = robot.link_poses(q[active])
+        tools = robot.tool_pose(links)
+        err = np.stack([pose_error(tools[k], poses[i]) for k, i in enumerate(active)])
+        pos_err = np.linalg.norm(err[:, :3], axis=1)
+        ang_err = np.linalg.norm(err[:, 3:], axis=1)
+        e = np.linalg.norm(err, axis=1)
+        jac, hess = jacobian_and_hessian_from_links(robot, links)
+        arrived = (pos_err <= settings.pos_tol) & (ang_err <= ang_tol)
+        improved = e < best[active] * (1.0 - 1e-3)
+        best[active] = np.where(improved, e, best[active])
+        best_step[active] = np.where(improved, steps, best_step[active])
+        stalled = ~improved & bool(settings.stall_steps) & (
+            steps - best_step[active] >= settings.stall_steps)
+        done = arrived | (steps >= settings.max_steps) | stalled
+        jm = manipulability_jacobian_from(jac, hess)
+        moved = np.ones(active.size, dtype=bool)
+        for k in np.flatnonzero(~done):
+            i = active[k]
+            qd_lo, qd_hi = velocity_bounds(q[i], robot.joint_limits, settings)
+            x = solve_mmc_qp(jac[k], jm[k], settings.gain * err[k], float(e[k]), qd_lo, qd_hi,
+                             settings.lam)
+            if x is None:  # qp_failed: stop this target where it is
+                moved[k] = False
+                continue
+            q[i] = q[i] + x[:N_JOINTS] * settings.dt
+        finished = done | ~moved
+        success[active[arrived]] = True
+        mu[active[finished]] = manipulability_of(jac[finished])
+        active = active[~finished]
+        steps += 1
     return success, q, mu

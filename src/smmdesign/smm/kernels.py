@@ -114,6 +114,7 @@ def ik_kernel(flange: np.ndarray, q7: np.ndarray, r4: np.ndarray, r5: np.ndarray
             beta = h[1] * w[0] - h[0] * w[1]
             gamma = u2 - h[2] * w[2]
             q6m, q6p, m6 = _two_roots(alpha, beta, gamma)
+            phi_u = math.atan2(u1, u0)
             _mat_rz(r4, t1, c4, sn4)
             _matmul3(t1, r5, a)  # a = r4 Rz(q4) r5
             for s6 in range(2):
@@ -122,7 +123,7 @@ def ik_kernel(flange: np.ndarray, q7: np.ndarray, r4: np.ndarray, r5: np.ndarray
                 rw0, rw1, rw2 = c6 * w[0] - sn6 * w[1], sn6 * w[0] + c6 * w[1], w[2]
                 m0 = r6f[0, 0] * rw0 + r6f[0, 1] * rw1 + r6f[0, 2] * rw2
                 m1 = r6f[1, 0] * rw0 + r6f[1, 1] * rw1 + r6f[1, 2] * rw2
-                q5 = math.atan2(u1, u0) - math.atan2(m1, m0)
+                q5 = phi_u - math.atan2(m1, m0)
                 _mat_rz(a, t1, math.cos(q5), math.sin(q5))
                 _matmul3(t1, r6f, t2)
                 _mat_rz(t2, t1, c6, sn6)  # t1 = R3_6
@@ -134,12 +135,20 @@ def ik_kernel(flange: np.ndarray, q7: np.ndarray, r4: np.ndarray, r5: np.ndarray
                 e22 = r6[2, 0] * t1[2, 0] + r6[2, 1] * t1[2, 1] + r6[2, 2] * t1[2, 2]
                 sb = math.hypot(e02, e12)
                 margin = max(m4, m6) if sb > 1e-12 else math.inf
+                # ZYZ roots: (q1, q2, q3) and (q1 + π, -q2, q3 + π), i.e. atan2 of negated pairs.
+                q1 = math.atan2(e12, e02)
+                q2 = math.atan2(sb, e22)
+                q3 = math.atan2(e21, -e20)
                 for s2 in range(2):
-                    sign = 1.0 if s2 == 0 else -1.0
                     b = 4 * s4 + 2 * s6 + s2
-                    q_out[k, b, 0] = _wrap(math.atan2(sign * e12, sign * e02), wrap_low[0])
-                    q_out[k, b, 1] = _wrap(math.atan2(sign * sb, e22), wrap_low[1])
-                    q_out[k, b, 2] = _wrap(math.atan2(sign * e21, -sign * e20), wrap_low[2])
+                    if s2 == 0:
+                        q_out[k, b, 0] = _wrap(q1, wrap_low[0])
+                        q_out[k, b, 1] = _wrap(q2, wrap_low[1])
+                        q_out[k, b, 2] = _wrap(q3, wrap_low[2])
+                    else:
+                        q_out[k, b, 0] = _wrap(q1 + math.pi, wrap_low[0])
+                        q_out[k, b, 1] = _wrap(-q2, wrap_low[1])
+                        q_out[k, b, 2] = _wrap(q3 + math.pi, wrap_low[2])
                     q_out[k, b, 3] = _wrap(q4, wrap_low[3])
                     q_out[k, b, 4] = _wrap(q5, wrap_low[4])
                     q_out[k, b, 5] = _wrap(q6, wrap_low[5])
