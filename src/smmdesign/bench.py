@@ -103,8 +103,8 @@ def smm_throughput(robot: Robot, n_targets: int, seed: int = 0) -> dict[str, flo
     geom = ArmGeometry.from_robot(robot)
     flange = poses.copy()
     flange[:, :3, 3] -= poses[:, :3, :3] @ robot.tool_offset
-    reps = 2000
-    fl = np.repeat(flange, reps // n_targets + 1, axis=0)[:reps * 10]
+    points = 20000
+    fl = np.repeat(flange, points // n_targets + 1, axis=0)[:points]
     q7 = rng.uniform(-np.pi, np.pi, fl.shape[0])
     ik_kernel(fl[:10], q7[:10], *geom.kernel_args())
     t_ik, _ = _median_time(lambda: ik_kernel(fl, q7, *geom.kernel_args()), 3)

@@ -14,50 +14,13 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from smmdesign.design.parameterization import as_rho, base_poses
+from smmdesign.smm.geometry import segment_distance
 
 if TYPE_CHECKING:
     from smmdesign.robot import Robot
 
-_EPS = 1e-12  # [m^2] squared segment length below which a segment is treated as a point
-
-
-def segment_distance(p1: np.ndarray, q1: np.ndarray, p2: np.ndarray,
-                     q2: np.ndarray) -> np.ndarray:
-    """Distance between segments p1-q1 and p2-q2 (Ericson, Real-Time Collision Detection, 5.1.9).
-
-    Args:
-        p1, q1: Ends of the first segments, (..., 3) [m].
-        p2, q2: Ends of the second segments, broadcastable to (..., 3) [m].
-
-    Returns:
-        (...) the minimum distance between the segments [m]; degenerate segments are points.
-    """
-    p1, q1, p2, q2 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (p1, q1, p2, q2)))
-    d1, d2, r = q1 - p1, q2 - p2, p1 - p2
-    a = np.einsum("...i,...i->...", d1, d1)
-    e = np.einsum("...i,...i->...", d2, d2)
-    f = np.einsum("...i,...i->...", d2, r)
-    c = np.einsum("...i,...i->...", d1, r)
-    b = np.einsum("...i,...i->...", d1, d2)
-    point1, point2 = a <= _EPS, e <= _EPS
-    safe_a = np.where(point1, 1.0, a)
-    safe_e = np.where(point2, 1.0, e)
-    denom = a * e - b * b
-    parallel = denom <= _EPS * np.maximum(a * e, _EPS)
-    # Parameter of the closest point on line 1 to line 2, clamped; any s for parallel lines.
-    s = np.where(parallel, 0.0, np.clip((b * f - c * e) / np.where(parallel, 1.0, denom), 0, 1))
-    t = (b * s + f) / safe_e
-    # Clamp t to [0, 1] and recompute s for the clamped end.
-    s = np.where(t < 0, np.clip(-c / safe_a, 0, 1),
-                 np.where(t > 1, np.clip((b - c) / safe_a, 0, 1), s))
-    t = np.clip(t, 0, 1)
-    # Degenerate segments: a point against a segment, or two points.
-    s = np.where(point1, 0.0, s)
-    t = np.where(point1, np.clip(f / safe_e, 0, 1), t)
-    s = np.where(point2 & ~point1, np.clip(-c / safe_a, 0, 1), s)
-    t = np.where(point2, 0.0, t)
-    diff = (p1 + s[..., None] * d1) - (p2 + t[..., None] * d2)
-    return np.sqrt(np.einsum("...i,...i->...", diff, diff))
+__all__ = ["immobile_capsules", "immobile_capsules_in_world", "segment_distance",
+           "shoulder_clearances", "shoulder_feasible"]
 
 
 def immobile_capsules(robot: Robot) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
