@@ -99,5 +99,6 @@ def test_kernel_and_numpy_agree_on_stage_masks(robot_tool, n):
     assert np.array_equal(within, robot_tool.within_limits(q))
     mine = self_collision_clearance(robot_tool, robot_tool.link_poses(q))
     assert np.array_equal(self_cl[within] > 0, mine[within] > 0)
-    assert np.all(np.isnan(self_cl[~within]))
-    assert np.allclose(mu, robot_tool.manipulability(q), rtol=1e-10, atol=1e-15)
+    assert np.all(np.isnan(self_cl[~within])) and np.all(mu[~within] == 0.0)
+    assert np.allclose(mu[within], robot_tool.manipulability(q[within]), rtol=1e-10,
+                       atol=1e-15)

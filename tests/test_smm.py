@@ -126,7 +126,9 @@ def test_masks_are_consistent(robot, rng):
     assert np.array_equal(smm.feasible, smm.within_limits & smm.self_collision_free
                           & smm.obstacle_free)
     assert np.all(smm.arc_weight >= 0) and np.all(np.isfinite(smm.mu))
-    assert np.allclose(smm.mu, robot.manipulability(smm.q), rtol=1e-10, atol=1e-14)
+    w = smm.within_limits
+    assert np.allclose(smm.mu[w], robot.manipulability(smm.q[w]), rtol=1e-10, atol=1e-14)
+    assert np.all(smm.mu[~w] == 0.0)
 
 
 def test_compiled_and_numpy_backends_agree(robot_tool):

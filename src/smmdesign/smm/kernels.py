@@ -14,7 +14,7 @@ from numba import njit
 _TWO_PI = 2.0 * math.pi
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _two_roots(alpha: float, beta: float, gamma: float) -> tuple[float, float, float]:
     r = math.hypot(alpha, beta)
     if r > 1e-12:
@@ -28,7 +28,7 @@ def _two_roots(alpha: float, beta: float, gamma: float) -> tuple[float, float, f
     return phi - delta, phi + delta, margin
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _wrap(q: float, low: float) -> float:
     """q mapped into [low, low + 2π) (q is within a few turns of it)."""
     if low <= q < low + _TWO_PI:
@@ -36,7 +36,7 @@ def _wrap(q: float, low: float) -> float:
     return low + (q - low) % _TWO_PI
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _adiff(a: float, b: float) -> float:
     """a - b wrapped to [-π, π)."""
     d = a - b
@@ -45,7 +45,7 @@ def _adiff(a: float, b: float) -> float:
     return (d + math.pi) % _TWO_PI - math.pi
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _mat_rz(m: np.ndarray, out: np.ndarray, c: float, s: float) -> None:
     """out = m @ Rz with Rz = [[c, -s, 0], [s, c, 0], [0, 0, 1]]."""
     for i in range(3):
@@ -54,14 +54,14 @@ def _mat_rz(m: np.ndarray, out: np.ndarray, c: float, s: float) -> None:
         out[i, 2] = m[i, 2]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _matmul3(x: np.ndarray, y: np.ndarray, out: np.ndarray) -> None:
     for i in range(3):
         for j in range(3):
             out[i, j] = x[i, 0] * y[0, j] + x[i, 1] * y[1, j] + x[i, 2] * y[2, j]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def ik_kernel(flange: np.ndarray, q7: np.ndarray, r4: np.ndarray, r5: np.ndarray,
               r6f: np.ndarray, r7: np.ndarray, p5: np.ndarray, p7: np.ndarray, c0: np.ndarray,
               h: np.ndarray, kbc: np.ndarray, shoulder: np.ndarray, wrap_low: np.ndarray
@@ -157,7 +157,7 @@ def ik_kernel(flange: np.ndarray, q7: np.ndarray, r4: np.ndarray, r5: np.ndarray
     return q_out, m_out
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _gap(qa: np.ndarray, qb: np.ndarray) -> float:
     g = 0.0
     for j in range(qa.shape[0]):
@@ -167,7 +167,7 @@ def _gap(qa: np.ndarray, qb: np.ndarray) -> float:
     return g
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _fold_gap(q: np.ndarray, v: np.ndarray, b: int) -> float:
     best = math.inf
     for flip in (4, 2):
@@ -179,7 +179,7 @@ def _fold_gap(q: np.ndarray, v: np.ndarray, b: int) -> float:
     return best
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def split_kernel(q: np.ndarray, v: np.ndarray, left: np.ndarray, right: np.ndarray,
                  max_gap: float) -> np.ndarray:  # pragma: no cover - compiled
     n = left.shape[0]
@@ -203,7 +203,7 @@ def split_kernel(q: np.ndarray, v: np.ndarray, left: np.ndarray, right: np.ndarr
     return out
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _segment_distance(ca: np.ndarray, cb: np.ndarray, i: int, j: int) -> float:
     """Distance between segments ca[i]-cb[i] and ca[j]-cb[j] (same steps as geometry.py)."""
     eps = 1e-14
@@ -241,7 +241,7 @@ def _segment_distance(ca: np.ndarray, cb: np.ndarray, i: int, j: int) -> float:
     return math.sqrt(dx * dx + dy * dy + dz * dz)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def filter_kernel(q: np.ndarray, target: np.ndarray, flange_targets: np.ndarray,
                   fixed: np.ndarray, tool: np.ndarray, limits: np.ndarray, cap_link: np.ndarray,
                   cap_a: np.ndarray, cap_b: np.ndarray, cap_r: np.ndarray, pair_i: np.ndarray,
@@ -250,7 +250,8 @@ def filter_kernel(q: np.ndarray, target: np.ndarray, flange_targets: np.ndarray,
                                                   np.ndarray, np.ndarray]:  # pragma: no cover
     """Per sample: flange pose error, within limits, self clearance, half-space clearance, μ.
 
-    Clearances are only computed where the earlier stages passed (NaN otherwise); the self
+    Samples outside the joint limits get no FK (error 0, μ 0). Clearances are only computed
+    where the earlier stages passed (NaN otherwise); the self
     clearance has the exact sign (the verdict) but is a bound where it is not the minimum.
     """
     n = q.shape[0]
@@ -275,6 +276,15 @@ def filter_kernel(q: np.ndarray, target: np.ndarray, flange_targets: np.ndarray,
             half += (cap_b[c_, r_] - cap_a[c_, r_]) ** 2
         bound[c_] = 0.5 * math.sqrt(half) + cap_r[c_]
     for k in range(n):
+        ok = True
+        for j in range(7):
+            if q[k, j] < limits[j, 0] or q[k, j] > limits[j, 1]:
+                ok = False
+        within[k] = ok
+        if not ok:  # not a configuration of the robot: no FK, μ = 0
+            err[k] = 0.0
+            mu[k] = 0.0
+            continue
         for i in range(7):
             for r_ in range(3):
                 acc = pos[i, r_]
@@ -296,11 +306,6 @@ def filter_kernel(q: np.ndarray, target: np.ndarray, flange_targets: np.ndarray,
                 e = max(e, abs(rot[7, r_, c_] - flange_targets[t, r_, c_]))
             e = max(e, abs(pos[7, r_] - flange_targets[t, r_, 3]))
         err[k] = e
-        ok = True
-        for j in range(7):
-            if q[k, j] < limits[j, 0] or q[k, j] > limits[j, 1]:
-                ok = False
-        within[k] = ok
         if ok:
             for c_ in range(n_cap):
                 lk = cap_link[c_]
@@ -363,7 +368,7 @@ def filter_kernel(q: np.ndarray, target: np.ndarray, flange_targets: np.ndarray,
     return err, within, self_cl, hs_cl, mu
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _det(m: np.ndarray) -> float:
     """Determinant by LU with partial pivoting (m is overwritten)."""
     n = m.shape[0]
@@ -387,7 +392,7 @@ def _det(m: np.ndarray) -> float:
     return det
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def edge_kernel(q: np.ndarray, v: np.ndarray, nxt: np.ndarray, max_gap: float
                 ) -> tuple[np.ndarray, np.ndarray]:  # pragma: no cover - compiled
     """Consecutive-sample links of each branch and their Euclidean joint-space lengths."""
@@ -413,7 +418,7 @@ def edge_kernel(q: np.ndarray, v: np.ndarray, nxt: np.ndarray, max_gap: float
     return linked, step
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def nearest_end_kernel(end_tid: np.ndarray, end_q: np.ndarray, max_gap: float
                        ) -> np.ndarray:  # pragma: no cover - compiled
     """For ends sorted by target: index of the nearest other end of the same target within
@@ -440,7 +445,7 @@ def nearest_end_kernel(end_tid: np.ndarray, end_q: np.ndarray, max_gap: float
     return out
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy")
 def _dist(q: np.ndarray, i: int, j: int, b: int) -> float:
     acc = 0.0
     for m in range(7):
@@ -449,7 +454,7 @@ def _dist(q: np.ndarray, i: int, j: int, b: int) -> float:
     return math.sqrt(acc)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def thin_kernel(q: np.ndarray, valid: np.ndarray, nxt: np.ndarray, prv: np.ndarray,
                 linked: np.ndarray, max_gap: float
                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray

@@ -61,7 +61,8 @@ class SMM:
         within_limits, self_collision_free, obstacle_free: Filter stages, (K,) bool; a later
             stage is only evaluated where the earlier ones passed (False otherwise).
         feasible: Passed every stage, (K,) bool: the set U.
-        mu: Manipulability sqrt(det(J Jᵀ)) of every sample, (K,).
+        mu: Manipulability sqrt(det(J Jᵀ)) of every sample within the joint limits; 0 for the
+            others, which are not configurations of the robot, (K,).
         arc_weight: Joint-space arc length [rad] each sample stands for, (K,).
         n_targets: Number of target poses.
     """
@@ -390,7 +391,7 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
     qk = np.ascontiguousarray(q[node_sample, node_branch])
     target = tid[node_sample]
     stages = _filter(robot, qk, target, flange, list(obstacles), backend)
-    # Guard: every kept sample reproduces its pose (drops numerically degenerate roots).
+    # Guard: every sample within limits reproduces its pose (drops numerically degenerate roots).
     good = stages[0] <= 1e-9
     if not good.all():
         qk, target, node_branch, label, weight = (x[good] for x in
@@ -431,13 +432,14 @@ def _filter(robot: Robot, q: np.ndarray, target: np.ndarray, flange: np.ndarray,
             links = robot.link_poses(q[sel])
             obst_free[sel] = obstacle_clearance(robot, links, others) > 0.0
         return err, within, self_free, obst_free, mu
-    links = robot.link_poses(q)
-    err = np.abs(links[:, 7, :3, :] - flange[target, :3, :]).max(axis=(1, 2)) if k else \
-        np.zeros(0)
     within = robot.within_limits(q)
-    self_free[within] = self_collision_clearance(robot, links[within]) > 0.0
-    obst_free[self_free] = obstacle_clearance(robot, links[self_free], obstacles) > 0.0
-    mu = manipulability_of(robot.jacobian_from_links(links)) if k else np.zeros(0)
+    links = robot.link_poses(q[within])
+    err, mu = np.zeros(k), np.zeros(k)
+    if links.shape[0]:
+        err[within] = np.abs(links[:, 7, :3, :] - flange[target[within], :3, :]).max(axis=(1, 2))
+        mu[within] = manipulability_of(robot.jacobian_from_links(links))
+    self_free[within] = self_collision_clearance(robot, links) > 0.0
+    obst_free[self_free] = obstacle_clearance(robot, links[self_free[within]], obstacles) > 0.0
     return err, within, self_free, obst_free, mu
 
 
