@@ -163,6 +163,7 @@ def optimize(config: Mapping[str, Any], metric: str, taskset: PathLike, design: 
     rec = result.best_record
     write_design_json(design, metric, result.best_rho, result.best_value, result.evaluations,
                       result.seconds, metric=metric, cache_hits=result.cache_hits,
+                      distinct_designs=result.distinct_designs,
                       **{k: rec[k] for k in ("success_rate", "md", "m") if k in rec})
     log.info("PSO %s done: rho %s, objective %.6g", metric, result.best_rho.tolist(),
              result.best_value)
