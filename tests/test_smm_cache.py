@@ -57,3 +57,18 @@ def test_refuses_incomplete_and_foreign_files(cache_file, tmp_path):
         read_smm_cache(text)
     with pytest.raises(ArtifactError, match="does not exist"):
         read_smm_cache(tmp_path / "missing.h5")
+
+
+def test_atomic_writes_leave_no_temp_files_and_normal_permissions(tmp_path):
+    import os
+
+    from smmdesign.io import atomic_path, write_json
+
+    write_json(tmp_path / "a.json", {"x": 1})
+    umask = os.umask(0)
+    os.umask(umask)
+    assert (tmp_path / "a.json").stat().st_mode & 0o777 == 0o666 & ~umask
+    with pytest.raises(RuntimeError), atomic_path(tmp_path / "b.json") as tmp:
+        tmp.write_text("half")
+        raise RuntimeError("interrupted")
+    assert not (tmp_path / "b.json").exists() and list(tmp_path.iterdir()) == [tmp_path / "a.json"]
