@@ -239,3 +239,17 @@ def test_sigkill_resume(tmp_path, threads):
     assert resumed.best_value == reference.best_value
     np.testing.assert_array_equal(resumed.positions, reference.positions)
     assert resumed.evaluations == reference.evaluations - len(cached)
+
+
+def test_pyswarms_leaves_logging_and_working_directory_alone(tmp_path):
+    import subprocess
+    import sys
+
+    code = ("import logging; from smmdesign.optimize.pso import run_pso\n"
+            "from smmdesign.design import SearchSpace\n"
+            "sp = SearchSpace(lower=[0,0,0,0,0], upper=[1,1,1,1,1], step=[0.5]*5)\n"
+            "n = len(logging.getLogger().handlers)\n"
+            "run_pso(lambda r: {'objective': -float(sum(r))}, sp, n_particles=3, iterations=2)\n"
+            "assert len(logging.getLogger().handlers) == n\n")
+    subprocess.run([sys.executable, "-c", code], cwd=tmp_path, check=True)
+    assert not (tmp_path / "report.log").exists()

@@ -215,6 +215,25 @@ def _validate(n_particles: int, iterations: int, threads: int, inertia: float, c
             raise ConfigError(f"optimize.pso.{name} must be a finite number >= 0, got {coef!r}")
 
 
+@contextmanager
+def _pyswarms_logging_untouched() -> Iterator[None]:
+    """Import and build pyswarms objects without their logging set-up: by default pyswarms'
+    Reporter (created at import and in every constructor) configures the root logger with a
+    console handler and a report.log file in the working directory; pointing LOG_CFG at a
+    no-op configuration keeps logging as it is."""
+    from importlib import resources
+
+    old = os.environ.get("LOG_CFG")
+    os.environ["LOG_CFG"] = str(resources.files("smmdesign.optimize") / "pyswarms_logging.yaml")
+    try:
+        yield
+    finally:
+        if old is None:
+            del os.environ["LOG_CFG"]
+        else:
+            os.environ["LOG_CFG"] = old
+
+
 def run_pso(objective: Objective, space: SearchSpace, n_particles: int = 30,
             iterations: int = 10, inertia: float = 0.5, c1: float = 2.0, c2: float = 2.0,
             seed: int = 0, cache: Memo | None = None, threads: int = 1,
@@ -249,9 +268,10 @@ def run_pso(objective: Objective, space: SearchSpace, n_particles: int = 30,
     if cache_space != space:
         raise ConfigError(f"the design cache was opened for another search space "
                           f"{cache_space.to_config()} than the one optimized {space.to_config()}")
-    from pyswarms.backend import compute_pbest, create_swarm  # lazy: pyswarms imports matplotlib
-    from pyswarms.backend.handlers import BoundaryHandler, VelocityHandler
-    from pyswarms.backend.topology import Star
+    with _pyswarms_logging_untouched():  # lazy import: pyswarms imports matplotlib
+        from pyswarms.backend import compute_pbest, create_swarm
+        from pyswarms.backend.handlers import BoundaryHandler, VelocityHandler
+        from pyswarms.backend.topology import Star
 
     start = time.perf_counter()
     memo: Memo = cache if cache is not None else _MemoryMemo(space)
@@ -259,9 +279,10 @@ def run_pso(objective: Objective, space: SearchSpace, n_particles: int = 30,
     rng = np.random.default_rng(init_seq)
     randomness = _GlobalRandomScope(int(swarm_seq.generate_state(1)[0]))
     bounds = space.bounds
-    topology = Star()
-    bh = BoundaryHandler(strategy=boundary)
-    vh = VelocityHandler(strategy="unmodified")
+    with _pyswarms_logging_untouched():
+        topology = Star()
+        bh = BoundaryHandler(strategy=boundary)
+        vh = VelocityHandler(strategy="unmodified")
     with randomness.active():
         swarm = create_swarm(n_particles=n_particles, dimensions=N_DESIGN, bounds=bounds,
                              options={"c1": c1, "c2": c2, "w": inertia},
