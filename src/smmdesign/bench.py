@@ -105,7 +105,7 @@ def smm_throughput(robot: Robot, n_targets: int, seed: int = 0) -> dict[str, flo
     flange[:, :3, 3] -= poses[:, :3, :3] @ robot.tool_offset
     points = 20000
     fl = np.repeat(flange, points // n_targets + 1, axis=0)[:points]
-    q7 = rng.uniform(-np.pi, np.pi, fl.shape[0])
+    q7 = rng.uniform(-np.pi, np.pi, size=(fl.shape[0],))
     ik_kernel(fl[:10], q7[:10], *geom.kernel_args())
     t_ik, _ = _median_time(lambda: ik_kernel(fl, q7, *geom.kernel_args()), 3)
     compute_smm_batch(robot, poses[:2])

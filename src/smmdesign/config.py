@@ -37,7 +37,7 @@ def load_schema(path: str | Path | None = None) -> dict[str, Any]:
         return yaml.safe_load(fh)
 
 
-def _with_defaults(validator_class: type) -> type:
+def _with_defaults(validator_class: Any) -> Any:
     """A validator class that fills `default` values (deep copies) before validating."""
     validate_properties = validator_class.VALIDATORS["properties"]
 

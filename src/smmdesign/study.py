@@ -213,7 +213,8 @@ def mmc_settings(config: Mapping[str, Any]) -> Any:
     from smmdesign.optimize.mmc import MMCSettings
 
     ctrl = config["baseline"]["controller"]
-    return MMCSettings(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in ctrl.items()})
+    kwargs: dict[str, Any] = {k: (tuple(v) if isinstance(v, list) else v) for k, v in ctrl.items()}
+    return MMCSettings(**kwargs)
 
 
 def baseline(config: Mapping[str, Any], taskset: PathLike, output: PathLike,

@@ -10,6 +10,7 @@ matplotlib.use("Agg")  # headless: figures are files
 
 import matplotlib.pyplot as plt  # noqa: E402
 import seaborn as sns  # noqa: E402
+from matplotlib.axes import Axes  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 from smmdesign.evaluate.metrics import METHOD_ORDER  # noqa: E402
@@ -31,10 +32,10 @@ def method_order(methods: list[str]) -> list[str]:
 def palette(methods: list[str]) -> dict[str, str]:
     """Colour per method; methods outside MD/M/E/B get seaborn's default colours."""
     extra = sns.color_palette("tab10", len(methods))
-    return {m: METHOD_COLORS.get(m, extra[i]) for i, m in enumerate(methods)}  # type: ignore[misc]
+    return {m: METHOD_COLORS.get(m, extra[i]) for i, m in enumerate(methods)}
 
 
-def new_figure(width: float, height: float) -> tuple[Figure, object]:
+def new_figure(width: float, height: float) -> tuple[Figure, Axes]:
     """A figure in the study's seaborn style."""
     sns.set_theme(style="whitegrid", context="paper", font_scale=1.1)
     return plt.subplots(figsize=(width, height))

@@ -40,7 +40,8 @@ def default_camera(scene: Scene) -> Camera:
                scene.ridge.length, np.ptp(bases[:, 1]) + 0.8, 1.2)
     direction = np.array([-0.9, -0.6, 0.65])
     eye = target + 1.45 * span * direction / np.linalg.norm(direction)
-    return Camera(eye=tuple(float(v) for v in eye), target=tuple(float(v) for v in target))
+    return Camera(eye=(float(eye[0]), float(eye[1]), float(eye[2])),
+                  target=(float(target[0]), float(target[1]), float(target[2])))
 
 
 def render_scene(scene: Scene, width: int = 800, height: int = 600,

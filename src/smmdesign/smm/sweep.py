@@ -393,11 +393,11 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
     stages = _filter(robot, qk, target, flange, list(obstacles), backend)
     # Guard: every sample within limits reproduces its pose (drops numerically degenerate roots).
     good = stages[0] <= 1e-9
-    if not good.all():
-        qk, target, node_branch, label, weight = (x[good] for x in
-                                                  (qk, target, node_branch, label, weight))
-        stages = tuple(x[good] for x in stages)
     _, within, self_free, obst_free, mu = stages
+    if not good.all():
+        qk, target, node_branch, label, weight, within, self_free, obst_free, mu = (
+            x[good] for x in (qk, target, node_branch, label, weight, within, self_free,
+                              obst_free, mu))
     return SMM(q=qk, target=target.astype(np.int64), branch=node_branch.astype(np.int8),
                component=_renumber_per_target(target, label), within_limits=within,
                self_collision_free=self_free, obstacle_free=obst_free, feasible=obst_free.copy(),
