@@ -12,8 +12,8 @@ from smmdesign.smm.filter import (
     obstacle_clearance,
     self_collision_clearance,
 )
+from smmdesign.smm.filter_kernel import filter_kernel
 from smmdesign.smm.geometry import segment_distance
-from smmdesign.smm.kernels import filter_kernel
 
 N = 2000
 TIE = 1e-6  # clearances this close to contact may get either verdict

@@ -1,9 +1,7 @@
 """Generate and Filter: the sampled self-motion manifold of target poses (DESIGN.md §4).
 
-The closed form is swept over a q7 grid and refined adaptively: an interval is bisected while two
-consecutive samples of a branch are farther apart than `max_gap_rad` (max-norm over joints), or,
-where a branch ends at a fold, while the branch is farther than that from the branch it meets.
-Samples are then linked into curves (consecutive samples of a branch, plus joins of curve ends
+The closed form is swept over a q7 grid and refined adaptively (refine.py). Samples are then
+linked into curves (consecutive samples of a branch, plus joins of curve ends
 within `max_gap_rad`: folds and branch exchanges), which gives arc-length weights and the
 connected components (distinct self-motion manifolds).
 """
@@ -26,27 +24,10 @@ from smmdesign.smm.filter import (
     obstacle_clearance,
     self_collision_clearance,
 )
-from smmdesign.smm.ik import N_BRANCHES, ArmGeometry, angle_diff, ik_fixed_q7_margin
+from smmdesign.smm.ik import N_BRANCHES, ArmGeometry, angle_diff
+from smmdesign.smm.refine import sample_sweep
 
-MAX_DEPTH = 30  # bisection levels below the grid step
 BACKENDS = ("numba", "numpy")
-
-
-def _ik_margin(geom: ArmGeometry, flange: np.ndarray, q7: np.ndarray, backend: str
-               ) -> tuple[np.ndarray, np.ndarray]:
-    if backend == "numba":
-        from smmdesign.smm.kernels import ik_kernel
-
-        return ik_kernel(np.ascontiguousarray(flange), np.ascontiguousarray(q7),
-                         *geom.kernel_args())
-    return ik_fixed_q7_margin(geom, flange, q7)
-
-
-def _ik(geom: ArmGeometry, flange: np.ndarray, q7: np.ndarray, backend: str
-        ) -> tuple[np.ndarray, np.ndarray]:
-    q, margin = _ik_margin(geom, flange, q7, backend)
-    return q, margin <= 0.0
-_FLIP_S4, _FLIP_S6 = 4, 2  # branch index bits: b = 4*s4 + 2*s6 + s2
 
 
 @dataclass(frozen=True)
@@ -100,174 +81,6 @@ class SMM:
                    self_collision_free=self.self_collision_free[sel],
                    obstacle_free=self.obstacle_free[sel], feasible=self.feasible[sel],
                    mu=self.mu[sel], arc_weight=self.arc_weight[sel], n_targets=1)
-
-
-def _gap(qa: np.ndarray, qb: np.ndarray) -> np.ndarray:
-    return np.abs(angle_diff(qa, qb)).max(axis=-1)
-
-
-def _fold_gap(q: np.ndarray, valid: np.ndarray) -> np.ndarray:
-    """Per (sample, branch): distance to the nearer valid fold partner (flip s4 or s6), (n, 8)."""
-    branches = np.arange(N_BRANCHES)
-    out = np.full(valid.shape, np.inf)
-    for flip in (_FLIP_S4, _FLIP_S6):
-        partner = branches ^ flip
-        g = np.where(valid[:, partner], _gap(q, q[:, partner]), np.inf)
-        out = np.minimum(out, g)
-    return out
-
-
-def _split_needed(qa: np.ndarray, va: np.ndarray, qb: np.ndarray, vb: np.ndarray,
-                  max_gap: float) -> np.ndarray:
-    both = va & vb
-    steep = both & (_gap(qa, qb) > max_gap)
-    end_a = va & ~vb & (_fold_gap(qa, va) > max_gap)
-    end_b = vb & ~va & (_fold_gap(qb, vb) > max_gap)
-    return (steep | end_a | end_b).any(axis=1)
-
-
-def _island_q7(geom: ArmGeometry, flange: np.ndarray, grid: np.ndarray, margin: np.ndarray,
-               backend: str) -> tuple[np.ndarray, np.ndarray]:
-    """Find branch pieces shorter than the grid step: where a branch's existence margin has a
-    small local minimum between grid points, minimise it (golden section); return (tid, q7)
-    of the minima that lie inside the branch (margin <= 0)."""
-    m, n0, _ = margin.shape
-    prev, nxt = np.roll(margin, 1, axis=1), np.roll(margin, -1, axis=1)
-    curv = prev - 2 * margin + nxt
-    with np.errstate(invalid="ignore", divide="ignore"):
-        predicted = margin - (nxt - prev) ** 2 / (8 * curv)
-    cand = ((margin > 0) & np.isfinite(margin) & (margin <= prev) & (margin <= nxt)
-            & ((margin < 1e-2) | ((curv > 0) & (predicted <= 0))))
-    t, k, b = np.nonzero(cand)
-    if t.size == 0:
-        return np.zeros(0, dtype=np.int64), np.zeros(0)
-    h = grid[1] - grid[0]
-    lo, hi = grid[k] - h, grid[k] + h
-    ratio = (np.sqrt(5.0) - 1) / 2
-    rows = np.arange(t.size)
-
-    def f(x: np.ndarray) -> np.ndarray:
-        return _ik_margin(geom, flange[t], x, backend)[1][rows, b]
-
-    c, d = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
-    fc, fd = f(c), f(d)
-    best_x, best_f = np.where(fc < fd, c, d), np.minimum(fc, fd)
-    for _ in range(40):
-        left = fc < fd  # minimum lies in [lo, d]
-        lo, hi = np.where(left, lo, c), np.where(left, d, hi)
-        new_c = np.where(left, hi - ratio * (hi - lo), d)
-        new_d = np.where(left, c, lo + ratio * (hi - lo))
-        x_new = np.where(left, new_c, new_d)
-        fx = f(x_new)
-        fc, fd = np.where(left, fx, fd), np.where(left, fc, fx)
-        c, d = new_c, new_d
-        better = fx < best_f
-        best_x, best_f = np.where(better, x_new, best_x), np.where(better, fx, best_f)
-    inside = best_f <= 0.0
-    x = best_x
-    x = np.mod(x[inside] + np.pi, 2 * np.pi) - np.pi
-    found = np.unique(np.stack([t[inside].astype(float), x], axis=1), axis=0)
-    return found[:, 0].astype(np.int64), found[:, 1]
-
-
-class _Samples:
-    """Growable sample store (amortised doubling) with views of the filled part."""
-
-    def __init__(self, tid: np.ndarray, q7: np.ndarray, q: np.ndarray, valid: np.ndarray) -> None:
-        self._n = tid.shape[0]
-        cap = max(2 * self._n, 16)
-        self._tid = np.empty(cap, dtype=tid.dtype)
-        self._q7 = np.empty(cap)
-        self._q = np.empty((cap,) + q.shape[1:])
-        self._v = np.empty((cap,) + valid.shape[1:], dtype=bool)
-        self._put(0, tid, q7, q, valid)
-
-    def _put(self, at: int, tid: np.ndarray, q7: np.ndarray, q: np.ndarray,
-             valid: np.ndarray) -> None:
-        end = at + tid.shape[0]
-        self._tid[at:end], self._q7[at:end], self._q[at:end], self._v[at:end] = tid, q7, q, valid
-
-    def append(self, tid: np.ndarray, q7: np.ndarray, q: np.ndarray, valid: np.ndarray
-               ) -> np.ndarray:
-        """Append samples; return their indices."""
-        start, need = self._n, self._n + tid.shape[0]
-        if need > self._tid.shape[0]:
-            cap = 2 * need
-            self._tid = np.resize(self._tid, cap)
-            self._q7 = np.resize(self._q7, cap)
-            self._q = np.resize(self._q, (cap,) + self._q.shape[1:])
-            self._v = np.resize(self._v, (cap,) + self._v.shape[1:])
-        self._put(start, tid, q7, q, valid)
-        self._n = need
-        return np.arange(start, need)
-
-    @property
-    def tid(self) -> np.ndarray:
-        return self._tid[:self._n]
-
-    @property
-    def q7(self) -> np.ndarray:
-        return self._q7[:self._n]
-
-    @property
-    def q(self) -> np.ndarray:
-        return self._q[:self._n]
-
-    @property
-    def valid(self) -> np.ndarray:
-        return self._v[:self._n]
-
-
-def _sample(geom: ArmGeometry, flange: np.ndarray, step_deg: float, max_gap: float,
-            backend: str = "numpy") -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Adaptive q7 sweep over all targets: (tid, q7, q (S,8,7), valid (S,8)) in (tid, q7) order."""
-    m = flange.shape[0]
-    n0 = max(4, int(round(360.0 / step_deg)))
-    grid = -np.pi + 2 * np.pi * np.arange(n0) / n0
-    tid = np.repeat(np.arange(m), n0)
-    q7 = np.tile(grid, m)
-    q, margin = _ik_margin(geom, flange[tid], q7, backend)
-    it, iq7 = _island_q7(geom, flange, grid, margin.reshape(m, n0, N_BRANCHES), backend)
-    valid = margin <= 0.0
-    if it.size:
-        iq, iv = _ik(geom, flange[it], iq7, backend)
-        tid, q7 = np.r_[tid, it], np.r_[q7, iq7]
-        q, valid = np.concatenate([q, iq]), np.concatenate([valid, iv])
-        order = np.lexsort((q7, tid))
-        tid, q7, q, valid = tid[order], q7[order], q[order], valid[order]
-    # Intervals (left, right) as sample indices; the last one of each target wraps around.
-    s = tid.shape[0]
-    left = np.arange(s)
-    right = left + 1
-    last = np.r_[tid[1:] != tid[:-1], True]
-    first = np.flatnonzero(np.r_[True, tid[1:] != tid[:-1]])
-    right[last] = first
-    width = np.mod(q7[right] - q7[left], 2 * np.pi)
-    width[width == 0] = 2 * np.pi  # a target with a single sample
-    buf = _Samples(tid, q7, q, valid)
-    min_width = 2 * np.pi / n0 / 2.0**MAX_DEPTH
-    for _ in range(MAX_DEPTH + 8):
-        if backend == "numba":
-            from smmdesign.smm.kernels import split_kernel
-
-            split = split_kernel(buf.q, buf.valid, left, right, max_gap)
-        else:
-            split = _split_needed(buf.q[left], buf.valid[left], buf.q[right], buf.valid[right],
-                                  max_gap)
-        split &= width > min_width
-        if not split.any():
-            break
-        left, right, width = left[split], right[split], width[split] / 2
-        mid_q7 = buf.q7[left] + width
-        mid_q7 = np.where(mid_q7 >= np.pi, mid_q7 - 2 * np.pi, mid_q7)
-        mid_tid = buf.tid[left]
-        mq, mv = _ik(geom, flange[mid_tid], mid_q7, backend)
-        mid = buf.append(mid_tid, mid_q7, mq, mv)
-        left, right = np.concatenate([left, mid]), np.concatenate([mid, right])
-        width = np.concatenate([width, width])
-    all_tid, all_q7, all_q, all_v = buf.tid, buf.q7, buf.q, buf.valid
-    order = np.lexsort((all_q7, all_tid))
-    return all_tid[order], all_q7[order], all_q[order], all_v[order]
 
 
 def _link(tid: np.ndarray, q: np.ndarray, valid: np.ndarray, max_gap: float
@@ -383,7 +196,7 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
     finite = np.isfinite(flange).all(axis=(1, 2))
     flange[~finite] = np.eye(4)
     flange[~finite, 0, 3] = 1e3  # unreachable placeholder: no samples
-    tid, _, q, valid = _sample(geom, flange, step_deg, max_gap_rad, backend)
+    tid, _, q, valid = sample_sweep(geom, flange, step_deg, max_gap_rad, backend)
     node_sample, node_branch, label, weight = _link(tid, q, valid, max_gap_rad)
     order = np.lexsort((node_sample, node_branch, tid[node_sample]))
     node_sample, node_branch = node_sample[order], node_branch[order]
@@ -413,7 +226,7 @@ def _filter(robot: Robot, q: np.ndarray, target: np.ndarray, flange: np.ndarray,
     obst_free = np.zeros(k, dtype=bool)
     if backend == "numba":
         from smmdesign.environment import HalfSpace
-        from smmdesign.smm.kernels import filter_kernel
+        from smmdesign.smm.filter_kernel import filter_kernel
 
         halfspaces = [o for o in obstacles if isinstance(o, HalfSpace)]
         others = [o for o in obstacles if not isinstance(o, HalfSpace)]
