@@ -74,3 +74,21 @@ def test_console_script_exit_code(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "smmdesign.cli", "inspect",
                            str(tmp_path / "nothing.h5")], capture_output=True, text=True)
     assert proc.returncode == 2 and "does not exist" in proc.stderr
+
+
+def test_render_writes_a_picture(taskset, coarse_config, tmp_path, capsys):
+    import matplotlib.image as mpimg
+
+    small = tmp_path / "small.yaml"
+    small.write_text(coarse_config.read_text() + "render:\n  width: 160\n  height: 120\n")
+    out = tmp_path / "design.png"
+    assert main(["render", "--design", "0.3,0.2,0.5,90,25", "--taskset", str(taskset),
+                 "--output", str(out), "--config", str(small)]) == 0
+    assert mpimg.imread(out).shape[:2] == (120, 160)
+
+
+def test_inspect_refuses_broken_json(tmp_path, capsys):
+    bad = tmp_path / "bad.json"
+    bad.write_text("{not json")
+    assert main(["inspect", str(bad)]) == 2
+    assert "not valid JSON" in capsys.readouterr().err

@@ -149,3 +149,8 @@ def test_compiled_and_numpy_backends_agree(robot_tool):
     assert np.allclose(fast.mu, ref.mu, rtol=1e-9, atol=1e-14)
     assert np.allclose(fast.arc_weight, ref.arc_weight, rtol=1e-9, atol=1e-12)
     assert 0 < fast.feasible.sum() < len(fast)
+
+
+def test_no_targets_give_an_empty_manifold(robot):
+    smm = compute_smm_batch(robot, np.zeros((0, 4, 4)))
+    assert len(smm) == 0 and smm.n_targets == 0 and smm.q.shape == (0, 7)

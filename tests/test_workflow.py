@@ -236,7 +236,8 @@ def test_optimize_and_smm_rules_with_a_fake_core(tmp_path: Path,
     # A rerun answers every design from the persistent cache.
     study.optimize(cfg, "MD", tmp_path / "train.h5", paths["design.json"],
                    paths["history.csv"], paths["cache.h5"], threads=1)
-    assert read_design_json(paths["design.json"])["evaluations"] == 0
+    rerun = read_design_json(paths["design.json"])
+    assert rerun["new_evaluations"] == 0 and rerun["evaluations"] == design["evaluations"]
     study.evaluate(cfg, "MD", "train", paths["design.json"], tmp_path / "train.h5",
                    tmp_path / "smm.h5", tmp_path / "summary.json")
     summary = json.loads((tmp_path / "summary.json").read_text())

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 import warnings
 from collections.abc import Sequence
@@ -67,11 +68,13 @@ def _render(args: argparse.Namespace) -> int:
 
     rho = _parse_design(args.design)
     config = load_config(args.config)
+    stem = Path(args.taskset).stem
+    name = stem if re.fullmatch(r"train|heldout_\d+", stem) else "train"
     with tempfile.TemporaryDirectory() as tmp:
         design = Path(tmp) / "design.json"
-        write_design_json(design, "cli", rho, float("nan"), 0, 0.0)
+        write_design_json(design, "cli", rho, 0.0, 0, 0.0, note="smmdesign render")
         summary = Path(tmp) / "summary.json"
-        evaluate(config, "cli", "cli", design, args.taskset, Path(tmp) / "smm.h5", summary)
+        evaluate(config, "cli", name, design, args.taskset, Path(tmp) / "smm.h5", summary)
         render(config, design, args.taskset, summary, args.output)
     print(f"wrote {args.output}")
     return 0

@@ -21,9 +21,11 @@ import jsonschema
 import yaml
 from jsonschema import Draft202012Validator, validators
 
+from smmdesign.design.space import DIVIDE_RTOL
 from smmdesign.errors import ConfigError
 
 DESIGN_KEYS = ("x", "y", "z", "pitch_deg", "camber_deg")  # order of rho
+
 
 
 def schema_path() -> Path:
@@ -113,7 +115,7 @@ def _semantic_errors(cfg: dict[str, Any]) -> list[str]:
                        "expected min < max")
             continue
         n = (hi - lo) / step
-        if abs(n - round(n)) > 1e-6 * max(1.0, n):
+        if abs(n - round(n)) > DIVIDE_RTOL * max(1.0, n):  # as SearchSpace checks it
             out.append(f"config field 'design.space.{key}.step': {step} does not divide the "
                        f"range [{lo}, {hi}] (width {hi - lo:g}); expected a step with "
                        "(max - min) / step an integer")

@@ -76,7 +76,10 @@ def summarize(path: Path) -> str:
     if path.suffix in (".h5", ".hdf5"):
         return _hdf5(path)
     if path.suffix == ".json":
-        data = json.loads(path.read_text())
+        try:
+            data = json.loads(path.read_text())
+        except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+            raise ArtifactError(f"{str(path)!r} is not valid JSON: {exc}") from exc
         brief = {k: v for k, v in data.items() if not isinstance(v, list) or len(v) <= 8}
         return f"{path}: JSON\n" + json.dumps(brief, indent=2, sort_keys=True)
     if path.suffix == ".csv":

@@ -141,7 +141,7 @@ def optimize(config: Mapping[str, Any], metric: str, taskset: PathLike, design: 
     robot = load_robot(config)
     meta = {"metric": metric, "targets": _array_hash(P, C), "robot": robot.model_hash,
             "smm": config["smm"], "environment": config["environment"],
-            "package_version": smmdesign.__version__}
+            "package_version": smmdesign.__version__, "code": _metric_code_hash()}
     memo = DesignCache(cache, space, meta, on_mismatch="fresh")
     pso = config["optimizer"]["pso"]
     log.info("PSO %s: %d particles x %d iterations, %d threads, cache %s", metric,
@@ -161,9 +161,12 @@ def optimize(config: Mapping[str, Any], metric: str, taskset: PathLike, design: 
     with atomic_path(history) as tmp:
         result.history.to_csv(tmp, index=False, float_format="%.10g")
     rec = result.best_record
-    write_design_json(design, metric, result.best_rho, result.best_value, result.evaluations,
-                      result.seconds, metric=metric, cache_hits=result.cache_hits,
-                      distinct_designs=result.distinct_designs,
+    # evaluations/seconds: the cost of the run from an empty cache (the same after a resume);
+    # what this invocation computed itself is in new_evaluations/wall_seconds.
+    write_design_json(design, metric, result.best_rho, result.best_value,
+                      result.distinct_designs, result.evaluation_seconds, metric=metric,
+                      new_evaluations=result.evaluations, wall_seconds=result.seconds,
+                      cache_hits=result.cache_hits,
                       **{k: rec[k] for k in ("success_rate", "md", "m") if k in rec})
     log.info("PSO %s done: rho %s, objective %.6g", metric, result.best_rho.tolist(),
              result.best_value)
@@ -237,7 +240,8 @@ def baseline(config: Mapping[str, Any], taskset: PathLike, output: PathLike,
     seconds = time.perf_counter() - start
     final = mmc_design_score(robot, result.rho, P, C, env, settings)
     write_design_json(output, "B", result.rho, result.objective, result.evaluations, seconds,
-                      mmc_success_rate=final.success_rate, search_method=b["method"])
+                      mmc_success_rate=final.success_rate, search_method=b["method"],
+                      objective_metric="MMC: sum over pairs of min(mu) at the final configurations")
     log.info("baseline done: rho %s, MMC score %.6g, %d evaluations, %.1f s",
              result.rho.tolist(), result.objective, result.evaluations, seconds)
 
@@ -350,6 +354,20 @@ def pick_pair(summary: Mapping[str, Any]) -> int:
         return 0
     md = np.where(reachable, np.asarray(summary["pair_md"], float), -np.inf)
     return int(np.argmax(md))
+
+
+def _metric_code_hash() -> str:
+    """Hash of the sources a design's score depends on: a code change invalidates design caches."""
+    import hashlib
+
+    root = Path(smmdesign.__file__).parent
+    h = hashlib.sha256()
+    for pattern in ("robot/*.py", "robot/*.urdf", "smm/*.py", "metric/*.py", "environment/*.py",
+                    "design/*.py"):
+        for path in sorted(root.glob(pattern)):
+            h.update(path.name.encode())
+            h.update(path.read_bytes())
+    return h.hexdigest()[:16]
 
 
 def _array_hash(*arrays: np.ndarray) -> str:

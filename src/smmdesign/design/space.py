@@ -17,7 +17,7 @@ from smmdesign.design.parameterization import DESIGN_FIELDS, N_DESIGN, as_rho
 from smmdesign.errors import ConfigError
 
 _DECIMALS = 12  # snapped values are rounded to this many decimals
-_DIVIDE_RTOL = 1e-9  # step must divide (max - min) to this relative tolerance
+DIVIDE_RTOL = 1e-9  # step must divide (max - min) to this relative tolerance
 
 # The paper's search-space table: x, y, z [m], pitch, camber [deg].
 PAPER_SPACE_CONFIG: dict[str, dict[str, float]] = {
@@ -60,7 +60,7 @@ class SearchSpace:
             if not lo[j] < hi[j]:
                 raise ConfigError(f"design.space.{name}: min = {lo[j]} must be < max = {hi[j]}")
             n = (hi[j] - lo[j]) / st[j]
-            if abs(n - round(n)) > _DIVIDE_RTOL * max(1.0, abs(n)):
+            if abs(n - round(n)) > DIVIDE_RTOL * max(1.0, abs(n)):
                 raise ConfigError(
                     f"design.space.{name}.step = {st[j]} must divide max - min = "
                     f"{hi[j] - lo[j]} (allowed: (max - min) / k for an integer k >= 1)")

@@ -151,6 +151,7 @@ class DesignCache:
             for name in ("objective", "seconds", *self._columns):
                 f.create_dataset(name, data=np.array(
                     [self._rows[k].get(name, np.nan) for k in keys], dtype=float))
+            f.attrs["kind"] = "design_cache"
             f.attrs["schema_version"] = SCHEMA_VERSION
             f.attrs["package_version"] = smmdesign.__version__
             f.attrs["design_fields"] = json.dumps(list(DESIGN_FIELDS))

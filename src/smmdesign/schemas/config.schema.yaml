@@ -164,6 +164,7 @@ properties:
         description: Refine until consecutive samples of a branch are closer than this [rad].
         type: number
         exclusiveMinimum: 0
+        maximum: 1
         default: 0.02
   design:
     description: The design variable rho = (x, y, z, pitch, camber) and its discretized space.

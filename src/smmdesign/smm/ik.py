@@ -172,6 +172,7 @@ def ik_fixed_q7_margin(geom: ArmGeometry, flange_in_base: np.ndarray, q7: np.nda
     q[..., 6] = q7[:, None, None, None]
     margin = np.maximum(m4[:, None, None, None], m6[:, :, None, None])
     margin = np.where(sb[..., None] > 1e-12, margin, np.inf)
+    margin = np.where(m4[:, None, None, None] > 0.0, m4[:, None, None, None], margin)  # no wrist
     margin = np.broadcast_to(margin, (n, 2, 2, 2))
     q = wrap_angles(q.reshape(n, N_BRANCHES, 7), geom.wrap_low)
     return q, margin.reshape(n, N_BRANCHES)

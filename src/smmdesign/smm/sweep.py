@@ -191,6 +191,12 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
         raise SmmDesignError(f"backend must be one of {BACKENDS}, got {backend!r}")
     geom = geometry if geometry is not None else ArmGeometry.from_robot(robot)
     m = poses.shape[0]
+    if m == 0:
+        none, empty = np.zeros(0, dtype=bool), np.zeros(0)
+        return SMM(q=np.zeros((0, 7)), target=np.zeros(0, np.int64), branch=np.zeros(0, np.int8),
+                   component=np.zeros(0, np.int64), within_limits=none,
+                   self_collision_free=none, obstacle_free=none, feasible=none, mu=empty,
+                   arc_weight=empty, n_targets=0)
     flange = poses.copy()
     flange[:, :3, 3] -= poses[:, :3, :3] @ robot.tool_offset
     finite = np.isfinite(flange).all(axis=(1, 2))
