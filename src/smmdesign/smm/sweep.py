@@ -91,7 +91,7 @@ def _link(tid: np.ndarray, q: np.ndarray, valid: np.ndarray, max_gap: float
     needed to keep the spacing ≤ max_gap are kept; curve ends are then joined to the nearest
     other end within max_gap (folds, branch exchanges).
     """
-    from smmdesign.smm.kernels import edge_kernel, thin_kernel
+    from smmdesign.smm.kernels import edge_kernel, nearest_end_kernel, thin_kernel
 
     s = tid.shape[0]
     nxt = np.arange(1, s + 1)
@@ -112,7 +112,7 @@ def _link(tid: np.ndarray, q: np.ndarray, valid: np.ndarray, max_gap: float
     if ends.size > 1:
         et = tid[node_sample[ends]]  # ends are in sample order, hence sorted by target
         eq = q[node_sample[ends], node_branch[ends]]
-        nearest = _nearest_end(et, eq, max_gap, "numba")
+        nearest = nearest_end_kernel(et, np.ascontiguousarray(eq), max_gap)
         ok = nearest >= 0
         pairs = np.unique(np.sort(np.stack([ends[ok], ends[nearest[ok]]], 1), axis=1), axis=0)
         pq = q[node_sample[pairs], node_branch[pairs]]  # (J, 2, 7)
@@ -122,20 +122,6 @@ def _link(tid: np.ndarray, q: np.ndarray, valid: np.ndarray, max_gap: float
     graph = coo_matrix((np.ones(ea.size), (ea, eb)), shape=(n_nodes, n_nodes))
     _, label = connected_components(graph, directed=False)
     return node_sample, node_branch, label, weight
-
-
-def _nearest_end(end_tid: np.ndarray, end_q: np.ndarray, max_gap: float, backend: str
-                 ) -> np.ndarray:
-    """Nearest other curve end of the same target within max_gap (index into ends) or -1."""
-    if backend == "numba":
-        from smmdesign.smm.kernels import nearest_end_kernel
-
-        return nearest_end_kernel(end_tid, np.ascontiguousarray(end_q), max_gap)
-    d = np.abs(angle_diff(end_q[:, None], end_q[None, :])).max(-1)
-    same = end_tid[:, None] == end_tid[None, :]
-    d = np.where(same & ~np.eye(end_tid.size, dtype=bool), d, np.inf)
-    nearest = d.argmin(axis=1)
-    return np.where(d[np.arange(end_tid.size), nearest] <= max_gap, nearest, -1)
 
 
 def _renumber_per_target(target: np.ndarray, label: np.ndarray) -> np.ndarray:
@@ -176,7 +162,9 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
         max_gap_rad: Largest joint-space spacing of consecutive samples [rad] (max-norm).
         obstacles: Obstacles in the base frame, checked against the moving links.
         geometry: Precomputed closed-form constants (derived from `robot` when None).
-        backend: 'numba' (compiled) or 'numpy' (reference); default_backend() when None.
+        backend: 'numba' (compiled) or 'numpy' (reference) for the per-sample work: closed
+            form, refinement test, Filter and μ; default_backend() when None. Curve linking
+            (graph bookkeeping) is the same compiled code for both.
 
     Returns:
         The SMM samples of all targets, ordered by (target, branch, q7).
