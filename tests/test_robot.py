@@ -80,3 +80,15 @@ def test_bad_robot_inputs(tmp_path):
     bad.write_text("hello")
     with pytest.raises(RobotModelError, match="not a URDF"):
         load_xarm7(bad)
+
+
+def test_urdf_without_the_xarm7_structure_is_refused(tmp_path):
+    from smmdesign.robot import default_urdf
+
+    joint6 = '<origin xyz="0.0 0.0 0.0" rpy="1.5707963267948966 0 0"/>'
+    text = default_urdf().read_text()
+    assert text.count(joint6) == 1
+    bent = tmp_path / "bent.urdf"
+    bent.write_text(text.replace(joint6, joint6.replace('xyz="0.0 0.0 0.0"', 'xyz="0.0 0.01 0.0"')))
+    with pytest.raises(RobotModelError, match="axes 5 and 6 intersect"):
+        load_xarm7(bent)

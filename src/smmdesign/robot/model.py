@@ -244,6 +244,9 @@ def load_xarm7(urdf_path: str | Path | None = None,
         _check_against_pybullet(robot, client, body)
     finally:
         pb.disconnect(client)
+    from smmdesign.smm.ik import ArmGeometry
+
+    ArmGeometry.from_robot(robot)  # the closed-form SMM needs the xArm7 structure: fail early
     return robot
 
 
