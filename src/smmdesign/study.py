@@ -162,10 +162,10 @@ def optimize(config: Mapping[str, Any], metric: str, taskset: PathLike, design: 
         result.history.to_csv(tmp, index=False, float_format="%.10g")
     rec = result.best_record
     # evaluations/seconds: the cost of the run from an empty cache (the same after a resume);
-    # what this invocation computed itself is in new_evaluations/wall_seconds.
+    # what this invocation computed itself is new_evaluations (its wall time is in the log).
     write_design_json(design, metric, result.best_rho, result.best_value,
                       result.distinct_designs, result.evaluation_seconds, metric=metric,
-                      new_evaluations=result.evaluations, wall_seconds=result.seconds,
+                      new_evaluations=result.evaluations,
                       cache_hits=result.cache_hits,
                       **{k: rec[k] for k in ("success_rate", "md", "m") if k in rec})
     log.info("PSO %s done: rho %s, objective %.6g", metric, result.best_rho.tolist(),
