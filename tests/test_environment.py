@@ -358,3 +358,16 @@ def test_environment_from_config() -> None:
 def test_environment_config_errors_name_the_key(config: dict, message: str) -> None:
     with pytest.raises(ConfigError, match=message):
         Environment.from_config(config)
+
+
+def test_quaternion_of_rotations_matches_pybullet_including_half_turns():
+    import pybullet as pb
+
+    from smmdesign.environment.transforms import quaternion_xyzw, rpy_to_matrix
+
+    rng = np.random.default_rng(4)
+    rots = [rpy_to_matrix(rng.uniform(-np.pi, np.pi, 3)) for _ in range(200)]
+    rots += [np.diag([1.0, -1.0, -1.0]), np.diag([-1.0, 1.0, -1.0]), np.diag([-1.0, -1.0, 1.0])]
+    for rot in rots:
+        back = np.reshape(pb.getMatrixFromQuaternion(quaternion_xyzw(rot)), (3, 3))
+        assert np.abs(back - rot).max() < 1e-9

@@ -19,6 +19,7 @@ import numpy as np
 import pybullet as pb
 
 from smmdesign.environment import Environment, HalfSpace
+from smmdesign.environment.transforms import quaternion_xyzw
 from smmdesign.metric import SmmSettings, evaluate_design
 from smmdesign.robot import Robot, load_xarm7
 from smmdesign.robot.reference import PyBulletArm
@@ -56,14 +57,7 @@ def _halfspace_box(arm: PyBulletArm, h: HalfSpace) -> None:
     x = np.cross(z, [1.0, 0.0, 0.0] if abs(z[0]) < 0.9 else [0.0, 1.0, 0.0])
     x /= np.linalg.norm(x)
     rot = np.column_stack([x, np.cross(z, x), z])
-    quat = _quat_xyzw(rot)
-    arm.add_box(z * (h.offset - 10.0), np.array([50.0, 50.0, 10.0]), quat)
-
-
-def _quat_xyzw(rot: np.ndarray) -> tuple[float, float, float, float]:
-    w = np.sqrt(max(1.0 + np.trace(rot), 1e-12)) / 2
-    return ((rot[2, 1] - rot[1, 2]) / (4 * w), (rot[0, 2] - rot[2, 0]) / (4 * w),
-            (rot[1, 0] - rot[0, 1]) / (4 * w), w)
+    arm.add_box(z * (h.offset - 10.0), np.array([50.0, 50.0, 10.0]), quaternion_xyzw(rot))
 
 
 def pybullet_filter(robot: Robot, smm: SMM, halfspaces: list[HalfSpace]

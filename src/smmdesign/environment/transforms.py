@@ -75,3 +75,22 @@ def is_rotation(rot: np.ndarray, tol: float = 1e-9) -> bool:
     frame = np.eye(4)
     frame[:3, :3] = rot
     return bool(se3_defect(frame) <= tol)
+
+
+def quaternion_xyzw(rot: np.ndarray) -> tuple[float, float, float, float]:
+    """(x, y, z, w) quaternion (PyBullet order) of a rotation matrix (3, 3), robust near π."""
+    m = rot
+    tr = np.trace(m)
+    if tr > 0:
+        s = 2.0 * np.sqrt(tr + 1.0)
+        q = (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, 0.25 * s
+    else:
+        i = int(np.argmax(np.diag(m)))
+        j, k = (i + 1) % 3, (i + 2) % 3
+        s = 2.0 * np.sqrt(1.0 + m[i, i] - m[j, j] - m[k, k])
+        v = np.zeros(3)
+        v[i] = 0.25 * s
+        v[j] = (m[j, i] + m[i, j]) / s
+        v[k] = (m[k, i] + m[i, k]) / s
+        q = v[0], v[1], v[2], (m[k, j] - m[j, k]) / s
+    return float(q[0]), float(q[1]), float(q[2]), float(q[3])

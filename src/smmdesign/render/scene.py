@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pybullet as pb
 
+from smmdesign.environment.transforms import quaternion_xyzw
 from smmdesign.errors import ConfigError
 
 RIDGE_RGBA = (0.30, 0.62, 0.25, 1.0)  # canopy green
@@ -102,25 +103,6 @@ def ridge_mesh(ridge: RidgeGeometry, n_arc: int = 48) -> tuple[np.ndarray, np.nd
     return vertices, tris.reshape(-1).astype(int)
 
 
-def _quat(rot: np.ndarray) -> tuple[float, float, float, float]:
-    """(x, y, z, w) quaternion of a rotation matrix (3, 3)."""
-    m = rot
-    tr = np.trace(m)
-    if tr > 0:
-        s = 2.0 * np.sqrt(tr + 1.0)
-        q = (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, 0.25 * s
-    else:
-        i = int(np.argmax(np.diag(m)))
-        j, k = (i + 1) % 3, (i + 2) % 3
-        s = 2.0 * np.sqrt(1.0 + m[i, i] - m[j, j] - m[k, k])
-        v = np.zeros(3)
-        v[i] = 0.25 * s
-        v[j] = (m[j, i] + m[i, j]) / s
-        v[k] = (m[k, i] + m[i, k]) / s
-        q = v[0], v[1], v[2], (m[k, j] - m[j, k]) / s
-    return float(q[0]), float(q[1]), float(q[2]), float(q[3])
-
-
 def _visual_body(client: int, shape_id: int, position: np.ndarray,
                  orientation: tuple[float, ...] = (0.0, 0.0, 0.0, 1.0)) -> int:
     return pb.createMultiBody(baseMass=0, baseVisualShapeIndex=shape_id,
@@ -147,14 +129,14 @@ def _add_target(client: int, frame: np.ndarray, rgba: tuple[float, ...], size: f
     _add_sphere(client, origin, size, rgba)
     bar_half = np.array([0.15 * size, 0.15 * size, 1.6 * size])
     centre = origin + frame[:3, 2] * bar_half[2]
-    _add_box(client, centre, bar_half, (0.1, 0.1, 0.1, 1.0), _quat(frame[:3, :3]))
+    _add_box(client, centre, bar_half, (0.1, 0.1, 0.1, 1.0), quaternion_xyzw(frame[:3, :3]))
 
 
 def _add_arm(client: int, urdf: Path, base_in_world: np.ndarray, q: np.ndarray,
              tint: tuple[float, ...]) -> int:
     """Load the arm's URDF at its base pose and set its joints (zero and grey if q has NaN)."""
     body = pb.loadURDF(str(urdf), basePosition=[float(v) for v in base_in_world[:3, 3]],
-                       baseOrientation=_quat(base_in_world[:3, :3]), useFixedBase=True,
+                       baseOrientation=quaternion_xyzw(base_in_world[:3, :3]), useFixedBase=True,
                        physicsClientId=client)
     unreachable = not np.all(np.isfinite(q))
     q = np.zeros(7) if unreachable else q
