@@ -16,6 +16,7 @@ import pybullet as pb
 import pytest
 
 from smmdesign.robot import default_urdf, load_xarm7
+from smmdesign.smm.geometry import segment_distance
 
 LINKS = ["link_base"] + [f"link{i}" for i in range(1, 8)]
 MESH_DIR = Path(os.environ.get(
@@ -63,32 +64,6 @@ def point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.nd
     den = np.maximum(np.einsum("ki,ki->k", ab, ab), 1e-18)
     t = np.clip(np.einsum("kni,ki->kn", p[None] - a[:, None], ab) / den[:, None], 0.0, 1.0)
     return np.linalg.norm(p[None] - (a[:, None] + t[..., None] * ab[:, None]), axis=-1)
-
-
-def segment_segment_distance(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray,
-                             q1: np.ndarray) -> float:
-    """Exact distance between segments p0-p1 and q0-q1 (Ericson, Real-Time Collision Det. 5.1.9)."""
-    d1, d2, r = p1 - p0, q1 - q0, p0 - q0
-    a, e, f = d1 @ d1, d2 @ d2, d2 @ r
-    eps = 1e-15
-    if a <= eps and e <= eps:
-        return float(np.linalg.norm(r))
-    if a <= eps:
-        s, t = 0.0, float(np.clip(f / e, 0.0, 1.0))
-    else:
-        c = d1 @ r
-        if e <= eps:
-            s, t = float(np.clip(-c / a, 0.0, 1.0)), 0.0
-        else:
-            b = d1 @ d2
-            den = a * e - b * b
-            s = float(np.clip((b * f - c * e) / den, 0.0, 1.0)) if den > eps else 0.0
-            t = (b * s + f) / e
-            if t < 0.0:
-                s, t = float(np.clip(-c / a, 0.0, 1.0)), 0.0
-            elif t > 1.0:
-                s, t = float(np.clip((b - c) / a, 0.0, 1.0)), 1.0
-    return float(np.linalg.norm(p0 + s * d1 - (q0 + t * d2)))
 
 
 def sampled_segment_distance(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray,
@@ -207,7 +182,7 @@ def test_segment_distance_matches_brute_force() -> None:
         p0, p1, q0, q1 = rng.normal(size=(4, 3)) * 0.2
         if rng.random() < 0.2:  # parallel and degenerate cases
             q1 = q0 + (p1 - p0) * rng.normal()
-        exact = segment_segment_distance(p0, p1, q0, q1)
+        exact = float(segment_distance(p0, p1, q0, q1))
         assert exact <= sampled_segment_distance(p0, p1, q0, q1) + 1e-12
         assert exact >= sampled_segment_distance(p0, p1, q0, q1) - 2e-3
 
@@ -220,7 +195,7 @@ def pair_clearances(robot, q: np.ndarray) -> dict[tuple[int, int], float]:
     b = np.einsum("cij,cj->ci", poses[caps.link, :3, :3], caps.b) + poses[caps.link, :3, 3]
     out = {}
     for i, j in PAIRS:
-        out[(i, j)] = min(segment_segment_distance(a[m], b[m], a[n], b[n])
+        out[(i, j)] = min(float(segment_distance(a[m], b[m], a[n], b[n]))
                           - caps.radius[m] - caps.radius[n]
                           for m in np.flatnonzero(caps.link == i)
                           for n in np.flatnonzero(caps.link == j))
