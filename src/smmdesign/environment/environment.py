@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 
+from smmdesign.environment import fields
 from smmdesign.environment.box import Box
 from smmdesign.environment.halfspace import HalfSpace, ground
 from smmdesign.environment.obstacle import Obstacle
@@ -103,14 +104,8 @@ def _obstacle(item: Any, path: str) -> Obstacle:
         for key in ("center", "half_extents"):
             if key not in args:
                 raise ConfigError(f"{path}.{key} is required for a box")
-        rpy = args.pop("rpy_deg", [0.0, 0.0, 0.0])
-        try:
-            rpy_arr = np.array(rpy, dtype=float)
-        except (TypeError, ValueError) as exc:
-            raise ConfigError(f"{path}.rpy_deg must be 3 finite angles [deg], got {rpy!r}") from exc
-        if rpy_arr.shape != (3,) or not np.all(np.isfinite(rpy_arr)):
-            raise ConfigError(f"{path}.rpy_deg must be 3 finite angles [deg], got {rpy!r}")
-        return _build(Box, path, rotation=rpy_to_matrix(np.radians(rpy_arr)), **args)
+        rpy = fields.vector3(args.pop("rpy_deg", [0.0, 0.0, 0.0]), f"{path}.rpy_deg [deg]")
+        return _build(Box, path, rotation=rpy_to_matrix(np.radians(rpy)), **args)
     for key in ("normal", "offset"):
         if key not in args:
             raise ConfigError(f"{path}.{key} is required for a halfspace")
