@@ -61,6 +61,93 @@ def _matmul3(x: np.ndarray, y: np.ndarray, out: np.ndarray) -> None:
             out[i, j] = x[i, 0] * y[0, j] + x[i, 1] * y[1, j] + x[i, 2] * y[2, j]
 
 
+@njit(cache=True, inline="always", error_model="numpy")
+def _ik_row(fl: np.ndarray, q7k: float, qrow: np.ndarray, mrow: np.ndarray, r4: np.ndarray,
+            r5: np.ndarray, r6f: np.ndarray, r7: np.ndarray, p5: np.ndarray, p7: np.ndarray,
+            c0: np.ndarray, h: np.ndarray, kbc: np.ndarray, shoulder: np.ndarray,
+            wrap_low: np.ndarray, scratch: np.ndarray) -> None:  # pragma: no cover - compiled
+    """The 8 closed-form branches at one q7: qrow (8, 7) and margins mrow (8,) of flange fl."""
+    a, r6, t1, t2 = scratch[0], scratch[1], scratch[2], scratch[3]
+    d, w = scratch[4, 0], scratch[4, 1]
+    c7, s7 = math.cos(q7k), math.sin(q7k)
+    for i in range(3):
+        a[i, 0] = c7 * fl[i, 0] - s7 * fl[i, 1]
+        a[i, 1] = s7 * fl[i, 0] + c7 * fl[i, 1]
+        a[i, 2] = fl[i, 2]
+    for i in range(3):
+        for j in range(3):
+            r6[i, j] = a[i, 0] * r7[j, 0] + a[i, 1] * r7[j, 1] + a[i, 2] * r7[j, 2]
+    for i in range(3):
+        wi = fl[i, 3] - (r6[i, 0] * p7[0] + r6[i, 1] * p7[1] + r6[i, 2] * p7[2])
+        d[i] = wi - shoulder[i]
+    dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
+    q4m, q4p, m4 = _two_roots(kbc[1], kbc[2], dd - kbc[0])
+    if m4 > 0.0:  # wrist out of reach: no branch exists
+        qrow[:, :] = 0.0
+        mrow[:] = m4
+        return
+    for i in range(3):
+        w[i] = r6[0, i] * d[0] + r6[1, i] * d[1] + r6[2, i] * d[2]
+    for s4 in range(2):
+        q4 = q4m if s4 == 0 else q4p
+        c4, sn4 = math.cos(q4), math.sin(q4)
+        rp0, rp1, rp2 = c4 * p5[0] - sn4 * p5[1], sn4 * p5[0] + c4 * p5[1], p5[2]
+        v0 = c0[0] + r4[0, 0] * rp0 + r4[0, 1] * rp1 + r4[0, 2] * rp2
+        v1 = c0[1] + r4[1, 0] * rp0 + r4[1, 1] * rp1 + r4[1, 2] * rp2
+        v2 = c0[2] + r4[2, 0] * rp0 + r4[2, 1] * rp1 + r4[2, 2] * rp2
+        x0 = r4[0, 0] * v0 + r4[1, 0] * v1 + r4[2, 0] * v2
+        x1 = r4[0, 1] * v0 + r4[1, 1] * v1 + r4[2, 1] * v2
+        x2 = r4[0, 2] * v0 + r4[1, 2] * v1 + r4[2, 2] * v2
+        y0, y1, y2 = c4 * x0 + sn4 * x1, -sn4 * x0 + c4 * x1, x2
+        u0 = r5[0, 0] * y0 + r5[1, 0] * y1 + r5[2, 0] * y2
+        u1 = r5[0, 1] * y0 + r5[1, 1] * y1 + r5[2, 1] * y2
+        u2 = r5[0, 2] * y0 + r5[1, 2] * y1 + r5[2, 2] * y2
+        alpha = h[0] * w[0] + h[1] * w[1]
+        beta = h[1] * w[0] - h[0] * w[1]
+        gamma = u2 - h[2] * w[2]
+        q6m, q6p, m6 = _two_roots(alpha, beta, gamma)
+        phi_u = math.atan2(u1, u0)
+        _mat_rz(r4, t1, c4, sn4)
+        _matmul3(t1, r5, a)  # a = r4 Rz(q4) r5
+        for s6 in range(2):
+            q6 = q6m if s6 == 0 else q6p
+            c6, sn6 = math.cos(q6), math.sin(q6)
+            rw0, rw1, rw2 = c6 * w[0] - sn6 * w[1], sn6 * w[0] + c6 * w[1], w[2]
+            m0 = r6f[0, 0] * rw0 + r6f[0, 1] * rw1 + r6f[0, 2] * rw2
+            m1 = r6f[1, 0] * rw0 + r6f[1, 1] * rw1 + r6f[1, 2] * rw2
+            q5 = phi_u - math.atan2(m1, m0)
+            _mat_rz(a, t1, math.cos(q5), math.sin(q5))
+            _matmul3(t1, r6f, t2)
+            _mat_rz(t2, t1, c6, sn6)  # t1 = R3_6
+            # R0_3 = R6 R3_6ᵀ: only entries (0,2), (1,2), (2,0), (2,1), (2,2) are needed.
+            e02 = r6[0, 0] * t1[2, 0] + r6[0, 1] * t1[2, 1] + r6[0, 2] * t1[2, 2]
+            e12 = r6[1, 0] * t1[2, 0] + r6[1, 1] * t1[2, 1] + r6[1, 2] * t1[2, 2]
+            e20 = r6[2, 0] * t1[0, 0] + r6[2, 1] * t1[0, 1] + r6[2, 2] * t1[0, 2]
+            e21 = r6[2, 0] * t1[1, 0] + r6[2, 1] * t1[1, 1] + r6[2, 2] * t1[1, 2]
+            e22 = r6[2, 0] * t1[2, 0] + r6[2, 1] * t1[2, 1] + r6[2, 2] * t1[2, 2]
+            sb = math.hypot(e02, e12)
+            margin = max(m4, m6) if sb > 1e-12 else math.inf
+            # ZYZ roots: (q1, q2, q3) and (q1 + π, -q2, q3 + π), i.e. atan2 of negated pairs.
+            q1 = math.atan2(e12, e02)
+            q2 = math.atan2(sb, e22)
+            q3 = math.atan2(e21, -e20)
+            for s2 in range(2):
+                b = 4 * s4 + 2 * s6 + s2
+                if s2 == 0:
+                    qrow[b, 0] = _wrap(q1, wrap_low[0])
+                    qrow[b, 1] = _wrap(q2, wrap_low[1])
+                    qrow[b, 2] = _wrap(q3, wrap_low[2])
+                else:
+                    qrow[b, 0] = _wrap(q1 + math.pi, wrap_low[0])
+                    qrow[b, 1] = _wrap(-q2, wrap_low[1])
+                    qrow[b, 2] = _wrap(q3 + math.pi, wrap_low[2])
+                qrow[b, 3] = _wrap(q4, wrap_low[3])
+                qrow[b, 4] = _wrap(q5, wrap_low[4])
+                qrow[b, 5] = _wrap(q6, wrap_low[5])
+                qrow[b, 6] = _wrap(q7k, wrap_low[6])
+                mrow[b] = margin
+
+
 @njit(cache=True, error_model="numpy")
 def ik_kernel(flange: np.ndarray, q7: np.ndarray, r4: np.ndarray, r5: np.ndarray,
               r6f: np.ndarray, r7: np.ndarray, p5: np.ndarray, p7: np.ndarray, c0: np.ndarray,
@@ -70,90 +157,10 @@ def ik_kernel(flange: np.ndarray, q7: np.ndarray, r4: np.ndarray, r5: np.ndarray
     n = q7.shape[0]
     q_out = np.empty((n, 8, 7))
     m_out = np.empty((n, 8))
-    a = np.empty((3, 3))
-    r6 = np.empty((3, 3))
-    t1 = np.empty((3, 3))
-    t2 = np.empty((3, 3))
-    d = np.empty(3)
-    w = np.empty(3)
+    scratch = np.empty((5, 3, 3))
     for k in range(n):
-        c7, s7 = math.cos(q7[k]), math.sin(q7[k])
-        for i in range(3):
-            a[i, 0] = c7 * flange[k, i, 0] - s7 * flange[k, i, 1]
-            a[i, 1] = s7 * flange[k, i, 0] + c7 * flange[k, i, 1]
-            a[i, 2] = flange[k, i, 2]
-        for i in range(3):
-            for j in range(3):
-                r6[i, j] = a[i, 0] * r7[j, 0] + a[i, 1] * r7[j, 1] + a[i, 2] * r7[j, 2]
-        for i in range(3):
-            wi = flange[k, i, 3] - (r6[i, 0] * p7[0] + r6[i, 1] * p7[1] + r6[i, 2] * p7[2])
-            d[i] = wi - shoulder[i]
-        dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
-        q4m, q4p, m4 = _two_roots(kbc[1], kbc[2], dd - kbc[0])
-        if m4 > 0.0:  # wrist out of reach: no branch exists
-            q_out[k] = 0.0
-            m_out[k] = m4
-            continue
-        for i in range(3):
-            w[i] = r6[0, i] * d[0] + r6[1, i] * d[1] + r6[2, i] * d[2]
-        for s4 in range(2):
-            q4 = q4m if s4 == 0 else q4p
-            c4, sn4 = math.cos(q4), math.sin(q4)
-            rp0, rp1, rp2 = c4 * p5[0] - sn4 * p5[1], sn4 * p5[0] + c4 * p5[1], p5[2]
-            v0 = c0[0] + r4[0, 0] * rp0 + r4[0, 1] * rp1 + r4[0, 2] * rp2
-            v1 = c0[1] + r4[1, 0] * rp0 + r4[1, 1] * rp1 + r4[1, 2] * rp2
-            v2 = c0[2] + r4[2, 0] * rp0 + r4[2, 1] * rp1 + r4[2, 2] * rp2
-            x0 = r4[0, 0] * v0 + r4[1, 0] * v1 + r4[2, 0] * v2
-            x1 = r4[0, 1] * v0 + r4[1, 1] * v1 + r4[2, 1] * v2
-            x2 = r4[0, 2] * v0 + r4[1, 2] * v1 + r4[2, 2] * v2
-            y0, y1, y2 = c4 * x0 + sn4 * x1, -sn4 * x0 + c4 * x1, x2
-            u0 = r5[0, 0] * y0 + r5[1, 0] * y1 + r5[2, 0] * y2
-            u1 = r5[0, 1] * y0 + r5[1, 1] * y1 + r5[2, 1] * y2
-            u2 = r5[0, 2] * y0 + r5[1, 2] * y1 + r5[2, 2] * y2
-            alpha = h[0] * w[0] + h[1] * w[1]
-            beta = h[1] * w[0] - h[0] * w[1]
-            gamma = u2 - h[2] * w[2]
-            q6m, q6p, m6 = _two_roots(alpha, beta, gamma)
-            phi_u = math.atan2(u1, u0)
-            _mat_rz(r4, t1, c4, sn4)
-            _matmul3(t1, r5, a)  # a = r4 Rz(q4) r5
-            for s6 in range(2):
-                q6 = q6m if s6 == 0 else q6p
-                c6, sn6 = math.cos(q6), math.sin(q6)
-                rw0, rw1, rw2 = c6 * w[0] - sn6 * w[1], sn6 * w[0] + c6 * w[1], w[2]
-                m0 = r6f[0, 0] * rw0 + r6f[0, 1] * rw1 + r6f[0, 2] * rw2
-                m1 = r6f[1, 0] * rw0 + r6f[1, 1] * rw1 + r6f[1, 2] * rw2
-                q5 = phi_u - math.atan2(m1, m0)
-                _mat_rz(a, t1, math.cos(q5), math.sin(q5))
-                _matmul3(t1, r6f, t2)
-                _mat_rz(t2, t1, c6, sn6)  # t1 = R3_6
-                # R0_3 = R6 R3_6ᵀ: only entries (0,2), (1,2), (2,0), (2,1), (2,2) are needed.
-                e02 = r6[0, 0] * t1[2, 0] + r6[0, 1] * t1[2, 1] + r6[0, 2] * t1[2, 2]
-                e12 = r6[1, 0] * t1[2, 0] + r6[1, 1] * t1[2, 1] + r6[1, 2] * t1[2, 2]
-                e20 = r6[2, 0] * t1[0, 0] + r6[2, 1] * t1[0, 1] + r6[2, 2] * t1[0, 2]
-                e21 = r6[2, 0] * t1[1, 0] + r6[2, 1] * t1[1, 1] + r6[2, 2] * t1[1, 2]
-                e22 = r6[2, 0] * t1[2, 0] + r6[2, 1] * t1[2, 1] + r6[2, 2] * t1[2, 2]
-                sb = math.hypot(e02, e12)
-                margin = max(m4, m6) if sb > 1e-12 else math.inf
-                # ZYZ roots: (q1, q2, q3) and (q1 + π, -q2, q3 + π), i.e. atan2 of negated pairs.
-                q1 = math.atan2(e12, e02)
-                q2 = math.atan2(sb, e22)
-                q3 = math.atan2(e21, -e20)
-                for s2 in range(2):
-                    b = 4 * s4 + 2 * s6 + s2
-                    if s2 == 0:
-                        q_out[k, b, 0] = _wrap(q1, wrap_low[0])
-                        q_out[k, b, 1] = _wrap(q2, wrap_low[1])
-                        q_out[k, b, 2] = _wrap(q3, wrap_low[2])
-                    else:
-                        q_out[k, b, 0] = _wrap(q1 + math.pi, wrap_low[0])
-                        q_out[k, b, 1] = _wrap(-q2, wrap_low[1])
-                        q_out[k, b, 2] = _wrap(q3 + math.pi, wrap_low[2])
-                    q_out[k, b, 3] = _wrap(q4, wrap_low[3])
-                    q_out[k, b, 4] = _wrap(q5, wrap_low[4])
-                    q_out[k, b, 5] = _wrap(q6, wrap_low[5])
-                    q_out[k, b, 6] = _wrap(q7[k], wrap_low[6])
-                    m_out[k, b] = margin
+        _ik_row(flange[k], q7[k], q_out[k], m_out[k], r4, r5, r6f, r7, p5, p7, c0, h, kbc,
+                shoulder, wrap_low, scratch)
     return q_out, m_out
 
 
