@@ -154,3 +154,19 @@ def test_compiled_and_numpy_backends_agree(robot_tool):
 def test_no_targets_give_an_empty_manifold(robot):
     smm = compute_smm_batch(robot, np.zeros((0, 4, 4)))
     assert len(smm) == 0 and smm.n_targets == 0 and smm.q.shape == (0, 7)
+
+
+def test_compiled_sweep_gives_the_breadth_first_samples(robot_tool):
+    """The one-kernel depth-first sweep splits exactly the intervals the reference splits."""
+    from smmdesign.smm.refine import sample_sweep
+
+    rng = np.random.default_rng(5)
+    flange = robot_tool.link_poses(robot_tool.random_configurations(30, rng))[:, 7].copy()
+    flange[::6, 0, 3] += 0.8  # some unreachable targets
+    geom = ArmGeometry.from_robot(robot_tool)
+    for step, gap in ((0.5, 0.02), (3.0, 0.1)):
+        fast = sample_sweep(geom, flange, step, gap, "numba")
+        ref = sample_sweep(geom, flange, step, gap, "numba", breadth_first=True)
+        assert len(fast[0]) == len(ref[0]) > 30 * 360 / step
+        for a, b in zip(fast, ref, strict=True):
+            assert np.array_equal(a, b)

@@ -7,15 +7,29 @@ for an empty U (DESIGN.md §5).
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from smmdesign.smm.sweep import SMM
 
 
+@njit(cache=True)
+def _argmax_per_target(target: np.ndarray, mu: np.ndarray, feasible: np.ndarray, n: int
+                       ) -> np.ndarray:  # pragma: no cover - compiled
+    """Index of the highest-μ feasible sample of each target (the last one on ties), or -1."""
+    best = np.full(n, -1, dtype=np.int64)
+    for i in range(target.shape[0]):
+        if feasible[i]:
+            t = target[i]
+            if best[t] < 0 or mu[i] >= mu[best[t]]:
+                best[t] = i
+    return best
+
+
 def max_manipulability(smm: SMM) -> np.ndarray:
     """M(U_x) per target, (n_targets,); 0 where U is empty."""
+    best = _argmax_per_target(smm.target, smm.mu, smm.feasible, smm.n_targets)
     out = np.zeros(smm.n_targets)
-    sel = smm.feasible
-    np.maximum.at(out, smm.target[sel], smm.mu[sel])
+    out[best >= 0] = smm.mu[best[best >= 0]]
     return out
 
 
@@ -40,11 +54,7 @@ def reachable(smm: SMM) -> np.ndarray:
 
 def best_configurations(smm: SMM) -> np.ndarray:
     """Highest-μ feasible configuration of each target, (n_targets, 7); NaN rows where empty."""
+    best = _argmax_per_target(smm.target, smm.mu, smm.feasible, smm.n_targets)
     out = np.full((smm.n_targets, 7), np.nan)
-    sel = np.flatnonzero(smm.feasible)
-    if sel.size:
-        order = sel[np.lexsort((smm.mu[sel], smm.target[sel]))]
-        last = np.r_[smm.target[order][1:] != smm.target[order][:-1], True]
-        best = order[last]
-        out[smm.target[best]] = smm.q[best]
+    out[best >= 0] = smm.q[best[best >= 0]]
     return out

@@ -149,11 +149,22 @@ class _Samples:
 
 
 def sample_sweep(geom: ArmGeometry, flange: np.ndarray, step_deg: float, max_gap: float,
-            backend: str = "numpy") -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Adaptive q7 sweep over all targets: (tid, q7, q (S,8,7), valid (S,8)) in (tid, q7) order."""
+                 backend: str = "numpy", breadth_first: bool = False
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Adaptive q7 sweep over all targets: (tid, q7, q (S,8,7), valid (S,8)) in (tid, q7) order.
+
+    The 'numba' backend runs the whole sweep in one compiled kernel (depth-first, same samples);
+    breadth_first=True runs the array-at-a-time reference below with that backend's IK.
+    """
     m = flange.shape[0]
     n0 = max(4, int(round(360.0 / step_deg)))
     grid = -np.pi + 2 * np.pi * np.arange(n0) / n0
+    min_width = 2 * np.pi / n0 / 2.0**MAX_DEPTH
+    if backend == "numba" and not breadth_first:
+        from smmdesign.smm.sweep_kernel import sweep_kernel
+
+        return sweep_kernel(np.ascontiguousarray(flange), grid, max_gap, min_width,
+                            MAX_DEPTH + 8, *geom.kernel_args())
     tid = np.repeat(np.arange(m), n0)
     q7 = np.tile(grid, m)
     q, margin = _ik_margin(geom, flange[tid], q7, backend)
@@ -175,15 +186,9 @@ def sample_sweep(geom: ArmGeometry, flange: np.ndarray, step_deg: float, max_gap
     width = np.mod(q7[right] - q7[left], 2 * np.pi)
     width[width == 0] = 2 * np.pi  # a target with a single sample
     buf = _Samples(tid, q7, q, valid)
-    min_width = 2 * np.pi / n0 / 2.0**MAX_DEPTH
     for _ in range(MAX_DEPTH + 8):
-        if backend == "numba":
-            from smmdesign.smm.kernels import split_kernel
-
-            split = split_kernel(buf.q, buf.valid, left, right, max_gap)
-        else:
-            split = _split_needed(buf.q[left], buf.valid[left], buf.q[right], buf.valid[right],
-                                  max_gap)
+        split = _split_needed(buf.q[left], buf.valid[left], buf.q[right], buf.valid[right],
+                              max_gap)
         split &= width > min_width
         if not split.any():
             break

@@ -12,8 +12,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
 
 from smmdesign.errors import SmmDesignError
 from smmdesign.robot.model import Robot, manipulability_of
@@ -24,7 +22,7 @@ from smmdesign.smm.filter import (
     obstacle_clearance,
     self_collision_clearance,
 )
-from smmdesign.smm.ik import N_BRANCHES, ArmGeometry, angle_diff
+from smmdesign.smm.ik import ArmGeometry
 from smmdesign.smm.refine import sample_sweep
 
 BACKENDS = ("numba", "numpy")
@@ -83,64 +81,6 @@ class SMM:
                    mu=self.mu[sel], arc_weight=self.arc_weight[sel], n_targets=1)
 
 
-def _link(tid: np.ndarray, q: np.ndarray, valid: np.ndarray, max_gap: float
-          ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Curves through the valid (sample, branch) nodes: thinned nodes, components, arc weights.
-
-    Consecutive samples of a branch within max_gap are linked; along each curve only the nodes
-    needed to keep the spacing ≤ max_gap are kept; curve ends are then joined to the nearest
-    other end within max_gap (folds, branch exchanges).
-    """
-    from smmdesign.smm.kernels import edge_kernel, nearest_end_kernel, thin_kernel
-
-    s = tid.shape[0]
-    nxt = np.arange(1, s + 1)
-    last = np.r_[tid[1:] != tid[:-1], True]
-    first_of = np.flatnonzero(np.r_[True, tid[1:] != tid[:-1]])
-    nxt[last] = first_of  # cyclic within each target
-    prv = np.empty(s, dtype=np.int64)
-    prv[nxt] = np.arange(s)
-    linked, _ = edge_kernel(q, valid, nxt, max_gap)
-    keep, sa, sb, sbr, el = thin_kernel(q, valid, nxt, prv, linked, max_gap)
-    node = np.full((s, N_BRANCHES), -1)
-    n_nodes = int(keep.sum())
-    node[keep] = np.arange(n_nodes)
-    node_sample, node_branch = np.nonzero(keep)
-    ea, eb = node[sa, sbr], node[sb, sbr]
-    degree = np.bincount(np.r_[ea, eb], minlength=n_nodes)
-    ends = np.flatnonzero(degree < 2)
-    if ends.size > 1:
-        et = tid[node_sample[ends]]  # ends are in sample order, hence sorted by target
-        eq = q[node_sample[ends], node_branch[ends]]
-        nearest = nearest_end_kernel(et, np.ascontiguousarray(eq), max_gap)
-        ok = nearest >= 0
-        pairs = np.unique(np.sort(np.stack([ends[ok], ends[nearest[ok]]], 1), axis=1), axis=0)
-        pq = q[node_sample[pairs], node_branch[pairs]]  # (J, 2, 7)
-        jl = np.linalg.norm(angle_diff(pq[:, 0], pq[:, 1]), axis=-1)
-        ea, eb, el = np.r_[ea, pairs[:, 0]], np.r_[eb, pairs[:, 1]], np.r_[el, jl]
-    weight = 0.5 * (np.bincount(ea, el, n_nodes) + np.bincount(eb, el, n_nodes))
-    graph = coo_matrix((np.ones(ea.size), (ea, eb)), shape=(n_nodes, n_nodes))
-    _, label = connected_components(graph, directed=False)
-    return node_sample, node_branch, label, weight
-
-
-def _renumber_per_target(target: np.ndarray, label: np.ndarray) -> np.ndarray:
-    """Component labels numbered 0.. within each target, in order of first appearance."""
-    if label.size == 0:
-        return label
-    _, first = np.unique(label, return_index=True)
-    order = np.argsort(first)
-    ranks = np.empty_like(order)
-    ranks[order] = np.arange(order.size)
-    glob = ranks[np.unique(label, return_inverse=True)[1]]
-    comp_target = target[first[order]]
-    start = np.r_[0, np.flatnonzero(np.diff(comp_target)) + 1]
-    base = np.zeros(order.size, dtype=np.int64)
-    base[start] = start
-    base = np.maximum.accumulate(base)
-    return glob - base[glob]
-
-
 def default_backend() -> str:
     """'numba' when numba imports (compiled fast path), else 'numpy' (reference path)."""
     try:
@@ -190,13 +130,10 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
     finite = np.isfinite(flange).all(axis=(1, 2))
     flange[~finite] = np.eye(4)
     flange[~finite, 0, 3] = 1e3  # unreachable placeholder: no samples
+    from smmdesign.smm.kernels import link_kernel
+
     tid, _, q, valid = sample_sweep(geom, flange, step_deg, max_gap_rad, backend)
-    node_sample, node_branch, label, weight = _link(tid, q, valid, max_gap_rad)
-    order = np.lexsort((node_sample, node_branch, tid[node_sample]))
-    node_sample, node_branch = node_sample[order], node_branch[order]
-    label, weight = label[order], weight[order]
-    qk = np.ascontiguousarray(q[node_sample, node_branch])
-    target = tid[node_sample]
+    qk, target, node_branch, label, weight = link_kernel(tid, q, valid, max_gap_rad)
     stages = _filter(robot, qk, target, flange, list(obstacles), backend)
     # Guard: every sample within limits reproduces its pose (drops numerically degenerate roots).
     good = stages[0] <= 1e-9
@@ -205,8 +142,8 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
         qk, target, node_branch, label, weight, within, self_free, obst_free, mu = (
             x[good] for x in (qk, target, node_branch, label, weight, within, self_free,
                               obst_free, mu))
-    return SMM(q=qk, target=target.astype(np.int64), branch=node_branch.astype(np.int8),
-               component=_renumber_per_target(target, label), within_limits=within,
+    return SMM(q=qk, target=target, branch=node_branch.astype(np.int8),
+               component=label, within_limits=within,
                self_collision_free=self_free, obstacle_free=obst_free, feasible=obst_free.copy(),
                mu=mu, arc_weight=weight, n_targets=m)
 

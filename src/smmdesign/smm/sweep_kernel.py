@@ -1,0 +1,189 @@
+"""Compiled (numba) adaptive sweep: refine.sample_sweep for all targets in one kernel.
+
+Per target: the q7 grid, the island search (golden section on a branch's existence margin),
+then depth-first bisection of every interval with the split test of refine.py. Each interval is
+split exactly when the breadth-first numpy reference splits it, so both give the same samples;
+tests hold them equal.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from smmdesign.smm.kernels import _fold_gap, _gap, _ik_row
+
+_RATIO = (math.sqrt(5.0) - 1.0) / 2.0
+_GOLDEN_STEPS = 40  # as refine._island_q7
+_TWO_PI = 2.0 * math.pi
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _split(qa: np.ndarray, va: np.ndarray, qb: np.ndarray, vb: np.ndarray,
+           max_gap: float) -> bool:  # pragma: no cover - compiled
+    """refine._split_needed for one interval (samples a, b)."""
+    for b in range(8):
+        if va[b] and vb[b]:
+            if _gap(qa[b], qb[b]) > max_gap:
+                return True
+        elif va[b]:
+            if _fold_gap(qa, va, b) > max_gap:
+                return True
+        elif vb[b]:
+            if _fold_gap(qb, vb, b) > max_gap:
+                return True
+    return False
+
+
+@njit(cache=True, error_model="numpy")
+def _grow(q7: np.ndarray, q: np.ndarray, v: np.ndarray, need: int
+          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:  # pragma: no cover - compiled
+    cap = max(2 * q7.shape[0], need)
+    q7n, qn, vn = np.empty(cap), np.empty((cap, 8, 7)), np.empty((cap, 8), dtype=np.bool_)
+    n = q7.shape[0]
+    q7n[:n], qn[:n], vn[:n] = q7, q, v
+    return q7n, qn, vn
+
+
+@njit(cache=True, error_model="numpy")
+def sweep_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width: float,
+                 max_levels: int, r4: np.ndarray, r5: np.ndarray, r6f: np.ndarray,
+                 r7: np.ndarray, p5: np.ndarray, p7: np.ndarray, c0: np.ndarray, h: np.ndarray,
+                 kbc: np.ndarray, shoulder: np.ndarray, wrap_low: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray
+                            ]:  # pragma: no cover - compiled
+    """(tid, q7, q (S, 8, 7), valid (S, 8)) of all targets, sorted by (tid, q7)."""
+    m, n0 = flange.shape[0], grid.shape[0]
+    step = grid[1] - grid[0]
+    scratch = np.empty((5, 3, 3))
+    row_q, row_m = np.empty((8, 7)), np.empty(8)
+    g_q, g_m = np.empty((n0, 8, 7)), np.empty((n0, 8))
+    cand_x = np.empty(8 * n0)
+    # Local (one target) sample store, in creation order.
+    l_q7, l_q, l_v = np.empty(4 * n0), np.empty((4 * n0, 8, 7)), np.empty((4 * n0, 8), np.bool_)
+    # Output store.
+    cap = 2 * n0 * m
+    o_tid = np.empty(cap, dtype=np.int64)
+    o_q7, o_q, o_v = np.empty(cap), np.empty((cap, 8, 7)), np.empty((cap, 8), np.bool_)
+    n_out = 0
+    st_l = np.empty(max_levels + 2, dtype=np.int64)
+    st_r = np.empty(max_levels + 2, dtype=np.int64)
+    st_w = np.empty(max_levels + 2)
+    st_d = np.empty(max_levels + 2, dtype=np.int64)
+    for t in range(m):
+        fl = flange[t]
+        for k in range(n0):
+            _ik_row(fl, grid[k], g_q[k], g_m[k], r4, r5, r6f, r7, p5, p7, c0, h, kbc, shoulder,
+                    wrap_low, scratch)
+        # Islands: branch pieces shorter than the grid step (refine._island_q7).
+        n_cand = 0
+        for k in range(n0):
+            kp, kn = (k - 1) % n0, (k + 1) % n0
+            for b in range(8):
+                mg, prev, nxt = g_m[k, b], g_m[kp, b], g_m[kn, b]
+                curv = prev - 2 * mg + nxt
+                predicted = mg - (nxt - prev) ** 2 / (8 * curv)
+                if not (mg > 0 and math.isfinite(mg) and mg <= prev and mg <= nxt
+                        and (mg < 1e-2 or (curv > 0 and predicted <= 0))):
+                    continue
+                lo, hi = grid[k] - step, grid[k] + step
+                c, d = hi - _RATIO * (hi - lo), lo + _RATIO * (hi - lo)
+                _ik_row(fl, c, row_q, row_m, r4, r5, r6f, r7, p5, p7, c0, h, kbc, shoulder,
+                        wrap_low, scratch)
+                fc = row_m[b]
+                _ik_row(fl, d, row_q, row_m, r4, r5, r6f, r7, p5, p7, c0, h, kbc, shoulder,
+                        wrap_low, scratch)
+                fd = row_m[b]
+                best_x, best_f = (c, fc) if fc < fd else (d, fd)
+                for _ in range(_GOLDEN_STEPS):
+                    left = fc < fd  # minimum lies in [lo, d]
+                    if left:
+                        hi = d
+                        new_c, new_d = hi - _RATIO * (hi - lo), c
+                        x_new = new_c
+                    else:
+                        lo = c
+                        new_c, new_d = d, lo + _RATIO * (hi - lo)
+                        x_new = new_d
+                    _ik_row(fl, x_new, row_q, row_m, r4, r5, r6f, r7, p5, p7, c0, h, kbc,
+                            shoulder, wrap_low, scratch)
+                    fx = row_m[b]
+                    if left:
+                        fc, fd = fx, fc
+                    else:
+                        fc, fd = fd, fx
+                    c, d = new_c, new_d
+                    if fx < best_f:
+                        best_x, best_f = x_new, fx
+                if best_f <= 0.0:
+                    cand_x[n_cand] = (best_x + math.pi) % _TWO_PI - math.pi
+                    n_cand += 1
+        islands = np.unique(cand_x[:n_cand])
+        # Grid and islands merged in q7 order (grid first on ties), as the stable lexsort.
+        s = n0 + islands.shape[0]
+        if s > l_q7.shape[0]:
+            l_q7, l_q, l_v = _grow(l_q7, l_q, l_v, s)
+        gi, ii = 0, 0
+        for n in range(s):
+            if ii >= islands.shape[0] or (gi < n0 and grid[gi] <= islands[ii]):
+                l_q7[n] = grid[gi]
+                l_q[n] = g_q[gi]
+                for b in range(8):
+                    l_v[n, b] = g_m[gi, b] <= 0.0
+                gi += 1
+            else:
+                l_q7[n] = islands[ii]
+                _ik_row(fl, islands[ii], l_q[n], row_m, r4, r5, r6f, r7, p5, p7, c0, h, kbc,
+                        shoulder, wrap_low, scratch)
+                for b in range(8):
+                    l_v[n, b] = row_m[b] <= 0.0
+                ii += 1
+        # Depth-first bisection of each interval (the last one wraps around).
+        n_loc = s
+        for i in range(s):
+            j = i + 1 if i + 1 < s else 0
+            width = (l_q7[j] - l_q7[i]) % _TWO_PI
+            if width == 0.0:
+                width = _TWO_PI
+            st_l[0], st_r[0], st_w[0], st_d[0] = i, j, width, 0
+            top = 1
+            while top > 0:
+                top -= 1
+                a, bb, w, dep = st_l[top], st_r[top], st_w[top], st_d[top]
+                if dep >= max_levels or not w > min_width:
+                    continue
+                if not _split(l_q[a], l_v[a], l_q[bb], l_v[bb], max_gap):
+                    continue
+                w = w / 2
+                mid = l_q7[a] + w
+                if mid >= math.pi:
+                    mid -= _TWO_PI
+                if n_loc + 1 > l_q7.shape[0]:
+                    l_q7, l_q, l_v = _grow(l_q7, l_q, l_v, n_loc + 1)
+                l_q7[n_loc] = mid
+                _ik_row(fl, mid, l_q[n_loc], row_m, r4, r5, r6f, r7, p5, p7, c0, h, kbc,
+                        shoulder, wrap_low, scratch)
+                for b in range(8):
+                    l_v[n_loc, b] = row_m[b] <= 0.0
+                st_l[top], st_r[top], st_w[top], st_d[top] = n_loc, bb, w, dep + 1
+                st_l[top + 1], st_r[top + 1], st_w[top + 1], st_d[top + 1] = a, n_loc, w, dep + 1
+                top += 2
+                n_loc += 1
+        order = np.argsort(l_q7[:n_loc], kind="mergesort")
+        if n_out + n_loc > o_q7.shape[0]:
+            need = n_out + n_loc
+            o_q7, o_q, o_v = _grow(o_q7[:n_out], o_q[:n_out], o_v[:n_out],
+                                   max(need, 2 * o_q7.shape[0]))
+            o_tid2 = np.empty(o_q7.shape[0], dtype=np.int64)
+            o_tid2[:n_out] = o_tid[:n_out]
+            o_tid = o_tid2
+        for n in range(n_loc):
+            src = order[n]
+            o_tid[n_out + n] = t
+            o_q7[n_out + n] = l_q7[src]
+            o_q[n_out + n] = l_q[src]
+            o_v[n_out + n] = l_v[src]
+        n_out += n_loc
+    return o_tid[:n_out], o_q7[:n_out], o_q[:n_out], o_v[:n_out]
