@@ -102,3 +102,12 @@ def test_kernel_and_numpy_agree_on_stage_masks(robot_tool, n):
     assert np.all(np.isnan(self_cl[~within])) and np.all(mu[~within] == 0.0)
     assert np.allclose(mu[within], robot_tool.manipulability(q[within]), rtol=1e-10,
                        atol=1e-15)
+
+
+def test_kernel_manipulability_at_singularities_is_finite(robot):
+    sing = np.zeros((3, 7))  # q2 = 0 aligns axes 1 and 3; q4 = 0 stretches the elbow
+    sing[1, 3] = np.arctan2(0.0525, 0.3425)
+    sing[2, 1] = 0.3
+    _, within, _, _, mu = _kernel(robot, sing)
+    assert np.all(within) and np.all(np.isfinite(mu)) and np.all(mu >= 0) and mu[0] < 1e-6
+    assert np.allclose(mu, robot.manipulability(sing), rtol=1e-10, atol=1e-8)

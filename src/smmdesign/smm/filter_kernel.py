@@ -1,6 +1,13 @@
 """Compiled (numba) Filter stage and manipulability: FK, joint limits, capsule self-collision,
 half-space obstacles and μ per sample, with exactly the formulas of filter.py, geometry.py and
-robot/model.py (tests hold them equal to that reference and to PyBullet).
+robot/model.py but μ's determinant (LDLᵀ, not LU); tests hold them equal to that reference and
+to PyBullet.
+
+The samples within the limits are processed in blocks of `_LANES`: per sample only the limits
+and cos/sin, then each stage as a loop over the block's lanes that LLVM vectorises (no fastmath:
+the same IEEE operations as per sample, in the same order). Those loops index flat buffers, row
+r of lane b at r * _LANES + b, with unsigned offsets: numba then adds no negative-index
+wrap-around, and LLVM sees constant distances between the rows of one buffer.
 """
 
 from __future__ import annotations
@@ -9,6 +16,11 @@ import math
 
 import numpy as np
 from numba import njit
+
+_LANES = 64
+_N_LINK = 8  # base and links 1..7
+_TIP = 12 * _N_LINK  # link poses: 12 rows per link (rotation row-major, origin), tool point
+_ROW = tuple(np.uint64(r * _LANES) for r in range(24))  # offset of row r, unsigned
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -50,6 +62,232 @@ def _segment_distance(ca: np.ndarray, cb: np.ndarray, i: int, j: int) -> float:
 
 
 @njit(cache=True, error_model="numpy")
+def _forward(lp: np.ndarray, trig: np.ndarray, fixed: np.ndarray,
+             nb: np.uint64) -> None:  # pragma: no cover
+    """FK of nb lanes into lp (link 0 preset): p += R t, R = (R F) Rz(q_i) per joint, with
+    fixed[i] = [F t] and cos, sin of q_i in rows i, 7 + i of trig."""
+    r = _ROW
+    for i in range(7):
+        f00, f01, f02, f03 = fixed[i, 0, 0], fixed[i, 0, 1], fixed[i, 0, 2], fixed[i, 0, 3]
+        f10, f11, f12, f13 = fixed[i, 1, 0], fixed[i, 1, 1], fixed[i, 1, 2], fixed[i, 1, 3]
+        f20, f21, f22, f23 = fixed[i, 2, 0], fixed[i, 2, 1], fixed[i, 2, 2], fixed[i, 2, 3]
+        io = np.uint64(12 * i) * r[1]
+        co = np.uint64(i) * r[1]
+        for b in range(nb):
+            x, y = io + b, io + r[12] + b
+            r00, r01, r02 = lp[x], lp[x + r[1]], lp[x + r[2]]
+            r10, r11, r12 = lp[x + r[3]], lp[x + r[4]], lp[x + r[5]]
+            r20, r21, r22 = lp[x + r[6]], lp[x + r[7]], lp[x + r[8]]
+            lp[y + r[9]] = ((lp[x + r[9]] + r00 * f03) + r01 * f13) + r02 * f23
+            lp[y + r[10]] = ((lp[x + r[10]] + r10 * f03) + r11 * f13) + r12 * f23
+            lp[y + r[11]] = ((lp[x + r[11]] + r20 * f03) + r21 * f13) + r22 * f23
+            t00 = r00 * f00 + r01 * f10 + r02 * f20
+            t01 = r00 * f01 + r01 * f11 + r02 * f21
+            t02 = r00 * f02 + r01 * f12 + r02 * f22
+            t10 = r10 * f00 + r11 * f10 + r12 * f20
+            t11 = r10 * f01 + r11 * f11 + r12 * f21
+            t12 = r10 * f02 + r11 * f12 + r12 * f22
+            t20 = r20 * f00 + r21 * f10 + r22 * f20
+            t21 = r20 * f01 + r21 * f11 + r22 * f21
+            t22 = r20 * f02 + r21 * f12 + r22 * f22
+            c, s = trig[co + b], trig[co + r[7] + b]
+            lp[y], lp[y + r[1]], lp[y + r[2]] = c * t00 + s * t01, -s * t00 + c * t01, t02
+            lp[y + r[3]], lp[y + r[4]], lp[y + r[5]] = c * t10 + s * t11, -s * t10 + c * t11, t12
+            lp[y + r[6]], lp[y + r[7]], lp[y + r[8]] = c * t20 + s * t21, -s * t20 + c * t21, t22
+
+
+@njit(cache=True, error_model="numpy")
+def _centres(lp: np.ndarray, cap_row: np.ndarray, mid: np.ndarray, cen: np.ndarray,
+             nb: np.uint64) -> None:  # pragma: no cover
+    """Bounding-sphere centres (rows 3c..3c+2 of cen) of the capsules, from their link-frame
+    midpoints, for nb lanes."""
+    r = _ROW
+    for c_ in range(mid.shape[0]):
+        lo = cap_row[c_]
+        co = np.uint64(3 * c_) * r[1]
+        m0, m1, m2 = mid[c_, 0], mid[c_, 1], mid[c_, 2]
+        for b in range(nb):
+            x, y = lo + b, co + b
+            cen[y] = lp[x] * m0 + lp[x + r[1]] * m1 + lp[x + r[2]] * m2 + lp[x + r[9]]
+            cen[y + r[1]] = (lp[x + r[3]] * m0 + lp[x + r[4]] * m1 + lp[x + r[5]] * m2
+                             + lp[x + r[10]])
+            cen[y + r[2]] = (lp[x + r[6]] * m0 + lp[x + r[7]] * m1 + lp[x + r[8]] * m2
+                             + lp[x + r[11]])
+
+
+@njit(cache=True, error_model="numpy")
+def _sphere_pairs(cen: np.ndarray, pair_i: np.ndarray, pair_j: np.ndarray, reach: np.ndarray,
+                  best: np.ndarray, touch: np.ndarray, n_touch: np.ndarray, first: np.ndarray,
+                  nb: np.uint64) -> None:  # pragma: no cover
+    """Bounding-sphere test of every capsule pair for nb lanes: best = min clearance of the
+    spheres that are apart (a lower bound on their capsules'), touch (row p) = 1 where the
+    spheres of pair p overlap, n_touch = their count, first = the first such p (inf if none)."""
+    r = _ROW
+    for b in range(nb):
+        best[b] = math.inf
+        n_touch[b] = 0.0
+        first[b] = math.inf
+    for p in range(pair_i.shape[0]):
+        io = np.uint64(3 * pair_i[p]) * r[1]
+        jo = np.uint64(3 * pair_j[p]) * r[1]
+        po = np.uint64(p) * r[1]
+        rr = reach[p]
+        r2 = rr * rr
+        fp = float(p)
+        for b in range(nb):
+            x, y = io + b, jo + b
+            sx = cen[x] - cen[y]
+            sy = cen[x + r[1]] - cen[y + r[1]]
+            sz = cen[x + r[2]] - cen[y + r[2]]
+            c2 = sx * sx + sy * sy + sz * sz
+            apart = c2 > r2
+            best[b] = min(best[b], math.sqrt(c2) - rr if apart else math.inf)
+            hit = 0.0 if apart else 1.0
+            touch[po + b] = hit
+            n_touch[b] += hit
+            first[b] = min(first[b], fp if hit != 0.0 else math.inf)
+
+
+@njit(cache=True, error_model="numpy")
+def _halfspaces(lp: np.ndarray, cap_row: np.ndarray, cap_a: np.ndarray, cap_b: np.ndarray,
+                cap_r: np.ndarray, moving: np.ndarray, hs_normal: np.ndarray,
+                hs_offset: np.ndarray, hbest: np.ndarray,
+                nb: np.uint64) -> None:  # pragma: no cover
+    """Minimum clearance of the moving capsules from the half-spaces n·x <= offset for nb
+    lanes (inf without half-spaces), from the endpoints as in the reference."""
+    r = _ROW
+    for b in range(nb):
+        hbest[b] = math.inf
+    for h in range(hs_offset.shape[0]):
+        n0, n1, n2 = hs_normal[h, 0], hs_normal[h, 1], hs_normal[h, 2]
+        off = hs_offset[h]
+        for c_ in range(cap_row.shape[0]):
+            if not moving[c_]:
+                continue
+            lo = cap_row[c_]
+            a0, a1, a2 = cap_a[c_, 0], cap_a[c_, 1], cap_a[c_, 2]
+            e0, e1, e2 = cap_b[c_, 0], cap_b[c_, 1], cap_b[c_, 2]
+            rad = cap_r[c_]
+            for b in range(nb):
+                x = lo + b
+                g00, g01, g02 = lp[x], lp[x + r[1]], lp[x + r[2]]
+                g10, g11, g12 = lp[x + r[3]], lp[x + r[4]], lp[x + r[5]]
+                g20, g21, g22 = lp[x + r[6]], lp[x + r[7]], lp[x + r[8]]
+                t0, t1, t2 = lp[x + r[9]], lp[x + r[10]], lp[x + r[11]]
+                da = ((g00 * a0 + g01 * a1 + g02 * a2 + t0) * n0
+                      + (g10 * a0 + g11 * a1 + g12 * a2 + t1) * n1
+                      + (g20 * a0 + g21 * a1 + g22 * a2 + t2) * n2)
+                db = ((g00 * e0 + g01 * e1 + g02 * e2 + t0) * n0
+                      + (g10 * e0 + g11 * e1 + g12 * e2 + t1) * n1
+                      + (g20 * e0 + g21 * e1 + g22 * e2 + t2) * n2)
+                hbest[b] = min(hbest[b], min(da, db) - off - rad)
+
+
+@njit(cache=True, error_model="numpy")
+def _manipulability(lp: np.ndarray, acc: np.ndarray, mu: np.ndarray,
+                    nb: np.uint64) -> None:  # pragma: no cover
+    """μ = sqrt(det(J Jᵀ)) of the tool point's geometric Jacobian for nb lanes: J Jᵀ by its
+    upper triangle (21 rows of acc), det by an unpivoted LDLᵀ.
+
+    J Jᵀ is symmetric positive semi-definite, which LDLᵀ needs no pivoting for: det is the
+    product of the pivots, and a pivot <= 0 means singular to working precision, so μ = 0
+    (as det <= 0 gives in the reference; never NaN).
+    """
+    r = _ROW
+    for s in range(21):
+        so = np.uint64(s) * r[1]
+        for b in range(nb):
+            acc[so + b] = 0.0
+    tip = np.uint64(_TIP) * r[1]
+    for i in range(1, _N_LINK):
+        zo = np.uint64(12 * i) * r[1]
+        for b in range(nb):
+            x, t = zo + b, tip + b
+            z0, z1, z2 = lp[x + r[2]], lp[x + r[5]], lp[x + r[8]]
+            dx0 = lp[t] - lp[x + r[9]]
+            dx1 = lp[t + r[1]] - lp[x + r[10]]
+            dx2 = lp[t + r[2]] - lp[x + r[11]]
+            v0 = z1 * dx2 - z2 * dx1
+            v1 = z2 * dx0 - z0 * dx2
+            v2 = z0 * dx1 - z1 * dx0
+            acc[b] += v0 * v0
+            acc[b + r[1]] += v0 * v1
+            acc[b + r[2]] += v0 * v2
+            acc[b + r[3]] += v0 * z0
+            acc[b + r[4]] += v0 * z1
+            acc[b + r[5]] += v0 * z2
+            acc[b + r[6]] += v1 * v1
+            acc[b + r[7]] += v1 * v2
+            acc[b + r[8]] += v1 * z0
+            acc[b + r[9]] += v1 * z1
+            acc[b + r[10]] += v1 * z2
+            acc[b + r[11]] += v2 * v2
+            acc[b + r[12]] += v2 * z0
+            acc[b + r[13]] += v2 * z1
+            acc[b + r[14]] += v2 * z2
+            acc[b + r[15]] += z0 * z0
+            acc[b + r[16]] += z0 * z1
+            acc[b + r[17]] += z0 * z2
+            acc[b + r[18]] += z1 * z1
+            acc[b + r[19]] += z1 * z2
+            acc[b + r[20]] += z2 * z2
+    for b in range(nb):
+        a00, a01, a02, a03, a04, a05 = (acc[b], acc[b + r[1]], acc[b + r[2]], acc[b + r[3]],
+                                        acc[b + r[4]], acc[b + r[5]])
+        a11, a12, a13, a14, a15 = (acc[b + r[6]], acc[b + r[7]], acc[b + r[8]], acc[b + r[9]],
+                                   acc[b + r[10]])
+        a22, a23, a24, a25 = acc[b + r[11]], acc[b + r[12]], acc[b + r[13]], acc[b + r[14]]
+        a33, a34, a35 = acc[b + r[15]], acc[b + r[16]], acc[b + r[17]]
+        a44, a45, a55 = acc[b + r[18]], acc[b + r[19]], acc[b + r[20]]
+        d0 = a00
+        l10, l20, l30, l40, l50 = a01 / d0, a02 / d0, a03 / d0, a04 / d0, a05 / d0
+        b11 = a11 - l10 * a01
+        b12 = a12 - l10 * a02
+        b13 = a13 - l10 * a03
+        b14 = a14 - l10 * a04
+        b15 = a15 - l10 * a05
+        b22 = a22 - l20 * a02
+        b23 = a23 - l20 * a03
+        b24 = a24 - l20 * a04
+        b25 = a25 - l20 * a05
+        b33 = a33 - l30 * a03
+        b34 = a34 - l30 * a04
+        b35 = a35 - l30 * a05
+        b44 = a44 - l40 * a04
+        b45 = a45 - l40 * a05
+        b55 = a55 - l50 * a05
+        d1 = b11
+        l21, l31, l41, l51 = b12 / d1, b13 / d1, b14 / d1, b15 / d1
+        c22 = b22 - l21 * b12
+        c23 = b23 - l21 * b13
+        c24 = b24 - l21 * b14
+        c25 = b25 - l21 * b15
+        c33 = b33 - l31 * b13
+        c34 = b34 - l31 * b14
+        c35 = b35 - l31 * b15
+        c44 = b44 - l41 * b14
+        c45 = b45 - l41 * b15
+        c55 = b55 - l51 * b15
+        d2 = c22
+        l32, l42, l52 = c23 / d2, c24 / d2, c25 / d2
+        e33 = c33 - l32 * c23
+        e34 = c34 - l32 * c24
+        e35 = c35 - l32 * c25
+        e44 = c44 - l42 * c24
+        e45 = c45 - l42 * c25
+        e55 = c55 - l52 * c25
+        d3 = e33
+        l43, l53 = e34 / d3, e35 / d3
+        f44 = e44 - l43 * e34
+        f45 = e45 - l43 * e35
+        f55 = e55 - l53 * e35
+        d4 = f44
+        d5 = f55 - (f45 / d4) * f45
+        ok = (d0 > 0.0) & (d1 > 0.0) & (d2 > 0.0) & (d3 > 0.0) & (d4 > 0.0) & (d5 > 0.0)
+        mu[b] = math.sqrt(d0 * d1 * d2 * d3 * d4 * d5) if ok else 0.0
+
+
+@njit(cache=True, error_model="numpy")
 def filter_kernel(q: np.ndarray, target: np.ndarray, flange_targets: np.ndarray,
                   fixed: np.ndarray, tool: np.ndarray, limits: np.ndarray, cap_link: np.ndarray,
                   cap_a: np.ndarray, cap_b: np.ndarray, cap_r: np.ndarray, pair_i: np.ndarray,
@@ -59,142 +297,127 @@ def filter_kernel(q: np.ndarray, target: np.ndarray, flange_targets: np.ndarray,
     """Per sample: flange pose error, within limits, self clearance, half-space clearance, μ.
 
     Samples outside the joint limits get no FK (error 0, μ 0). Clearances are only computed
-    where the earlier stages passed (NaN otherwise); the self
-    clearance has the exact sign (the verdict) but is a bound where it is not the minimum.
+    where the earlier stages passed (NaN otherwise); the self clearance has the exact sign (the
+    verdict) but is a bound where it is not the minimum (a lower bound where positive).
     """
     n = q.shape[0]
     n_cap = cap_link.shape[0]
+    n_pair = pair_i.shape[0]
     err = np.empty(n)
     within = np.empty(n, dtype=np.bool_)
     self_cl = np.full(n, np.nan)
     hs_cl = np.full(n, np.nan)
     mu = np.empty(n)
-    rot = np.zeros((8, 3, 3))
-    pos = np.zeros((8, 3))
-    rot[0, 0, 0] = rot[0, 1, 1] = rot[0, 2, 2] = 1.0
-    ca = np.empty((n_cap, 3))
-    cb = np.empty((n_cap, 3))
-    jac = np.empty((6, 7))
-    jjt = np.empty((6, 6))
-    tmp = np.empty((3, 3))
-    bound = np.empty(n_cap)  # bounding-sphere radius about each capsule's midpoint
+    # Capsule bounding spheres about the midpoints, and per pair the sum of their radii.
+    mid = 0.5 * (cap_a + cap_b)
+    bound = np.empty(n_cap)
     for c_ in range(n_cap):
         half = 0.0
         for r_ in range(3):
             half += (cap_b[c_, r_] - cap_a[c_, r_]) ** 2
         bound[c_] = 0.5 * math.sqrt(half) + cap_r[c_]
-    for k in range(n):
-        ok = True
-        for j in range(7):
-            if q[k, j] < limits[j, 0] or q[k, j] > limits[j, 1]:
-                ok = False
-        within[k] = ok
-        if not ok:  # not a configuration of the robot: no FK, μ = 0
-            err[k] = 0.0
-            mu[k] = 0.0
+    reach = np.empty(n_pair)
+    for p in range(n_pair):
+        reach[p] = bound[pair_i[p]] + bound[pair_j[p]]
+    cap_row = np.empty(n_cap, dtype=np.uint64)  # first row of the capsule's link pose
+    for c_ in range(n_cap):
+        cap_row[c_] = np.uint64(12 * cap_link[c_] * _LANES)
+    # Block buffers (rows of _LANES): link poses and tool point, cos/sin, capsule centres,
+    # the pair stage, μ accumulators; lane_k = sample of each lane.
+    lp = np.zeros((_TIP + 3) * _LANES)
+    for b in range(_LANES):  # the base frame
+        lp[b] = lp[4 * _LANES + b] = lp[8 * _LANES + b] = 1.0
+    trig = np.empty(14 * _LANES)
+    cen = np.empty(3 * n_cap * _LANES)
+    best = np.empty(_LANES)
+    touch = np.empty(max(n_pair, 1) * _LANES)
+    n_touch = np.empty(_LANES)
+    first = np.empty(_LANES)
+    hbest = np.empty(_LANES)
+    acc = np.empty(21 * _LANES)
+    mub = np.empty(_LANES)
+    lane_k = np.empty(_LANES, dtype=np.int64)
+    ca = np.empty((n_cap, 3))
+    cb = np.empty((n_cap, 3))
+    stamp = np.full(n_cap, -1)  # == k: endpoints of the capsule computed for sample k
+    k = 0
+    while k < n:
+        nb = 0
+        while k < n and nb < _LANES:  # fill a block with the next samples within the limits
+            ok = True
+            for j in range(7):
+                if q[k, j] < limits[j, 0] or q[k, j] > limits[j, 1]:
+                    ok = False
+            within[k] = ok
+            if not ok:  # not a configuration of the robot: no FK, μ = 0
+                err[k] = 0.0
+                mu[k] = 0.0
+                k += 1
+                continue
+            for i in range(7):
+                qi = q[k, i]
+                c, s = math.cos(qi), math.sin(qi)  # one sincos call (a single load of q)
+                trig[i * _LANES + nb] = c
+                trig[(7 + i) * _LANES + nb] = s
+            lane_k[nb] = k
+            nb += 1
+            k += 1
+        if nb == 0:
             continue
-        for i in range(7):
+        nbu = np.uint64(nb)
+        _forward(lp, trig, fixed, nbu)
+        for b in range(nb):  # flange pose error and tool point
+            kk = lane_k[b]
+            t = target[kk]
+            o = 12 * 7 * _LANES + b
+            e = 0.0
             for r_ in range(3):
-                acc = pos[i, r_]
                 for c_ in range(3):
-                    acc += rot[i, r_, c_] * fixed[i, c_, 3]
-                pos[i + 1, r_] = acc
-                for c_ in range(3):
-                    tmp[r_, c_] = (rot[i, r_, 0] * fixed[i, 0, c_] + rot[i, r_, 1] * fixed[i, 1, c_]
-                                   + rot[i, r_, 2] * fixed[i, 2, c_])
-            c, s = math.cos(q[k, i]), math.sin(q[k, i])
+                    e = max(e, abs(lp[o + (3 * r_ + c_) * _LANES] - flange_targets[t, r_, c_]))
+                e = max(e, abs(lp[o + (9 + r_) * _LANES] - flange_targets[t, r_, 3]))
+            err[kk] = e
             for r_ in range(3):
-                rot[i + 1, r_, 0] = c * tmp[r_, 0] + s * tmp[r_, 1]
-                rot[i + 1, r_, 1] = -s * tmp[r_, 0] + c * tmp[r_, 1]
-                rot[i + 1, r_, 2] = tmp[r_, 2]
-        e = 0.0
-        t = target[k]
-        for r_ in range(3):
-            for c_ in range(3):
-                e = max(e, abs(rot[7, r_, c_] - flange_targets[t, r_, c_]))
-            e = max(e, abs(pos[7, r_] - flange_targets[t, r_, 3]))
-        err[k] = e
-        if ok:
-            for c_ in range(n_cap):
-                lk = cap_link[c_]
-                for r_ in range(3):
-                    ca[c_, r_] = (rot[lk, r_, 0] * cap_a[c_, 0] + rot[lk, r_, 1] * cap_a[c_, 1]
-                                  + rot[lk, r_, 2] * cap_a[c_, 2] + pos[lk, r_])
-                    cb[c_, r_] = (rot[lk, r_, 0] * cap_b[c_, 0] + rot[lk, r_, 1] * cap_b[c_, 1]
-                                  + rot[lk, r_, 2] * cap_b[c_, 2] + pos[lk, r_])
-            # Verdict-exact shortcut: pairs whose bounding spheres are apart cannot touch,
-            # and the first touching pair decides; `best` is then a bound, not the minimum.
-            best = math.inf
-            for p in range(pair_i.shape[0]):
-                i, j = pair_i[p], pair_j[p]
-                sx = 0.5 * (ca[i, 0] + cb[i, 0] - ca[j, 0] - cb[j, 0])
-                sy = 0.5 * (ca[i, 1] + cb[i, 1] - ca[j, 1] - cb[j, 1])
-                sz = 0.5 * (ca[i, 2] + cb[i, 2] - ca[j, 2] - cb[j, 2])
-                reach = bound[i] + bound[j]
-                c2 = sx * sx + sy * sy + sz * sz
-                if c2 > reach * reach:
-                    dist = math.sqrt(c2) - reach
-                else:
+                lp[(_TIP + r_) * _LANES + b] = (lp[o + 3 * r_ * _LANES] * tool[0]
+                                                + lp[o + (3 * r_ + 1) * _LANES] * tool[1]
+                                                + lp[o + (3 * r_ + 2) * _LANES] * tool[2]
+                                                + lp[o + (9 + r_) * _LANES])
+        # Self collision. Verdict-exact shortcut: pairs whose bounding spheres are apart cannot
+        # touch (their clearance is bounded by the spheres'), the others get the exact segment
+        # distance until the first touching pair decides; `best` is then a bound, not the min.
+        _centres(lp, cap_row, mid, cen, nbu)
+        _sphere_pairs(cen, pair_i, pair_j, reach, best, touch, n_touch, first, nbu)
+        for b in range(nb):  # exact distances of the pairs with overlapping spheres
+            left = n_touch[b]
+            if left == 0.0:
+                continue
+            kk = lane_k[b]
+            p = int(first[b])
+            while left > 0.0 and best[b] > 0.0:
+                if touch[p * _LANES + b] != 0.0:
+                    left -= 1.0
+                    i, j = pair_i[p], pair_j[p]
+                    for c_ in (i, j):  # capsule endpoints, once per sample
+                        if stamp[c_] != kk:
+                            stamp[c_] = kk
+                            o = 12 * cap_link[c_] * _LANES + b
+                            for r_ in range(3):
+                                x = o + 3 * r_ * _LANES
+                                g0, g1, g2 = lp[x], lp[x + _LANES], lp[x + 2 * _LANES]
+                                tr = lp[o + (9 + r_) * _LANES]
+                                ca[c_, r_] = (g0 * cap_a[c_, 0] + g1 * cap_a[c_, 1]
+                                              + g2 * cap_a[c_, 2] + tr)
+                                cb[c_, r_] = (g0 * cap_b[c_, 0] + g1 * cap_b[c_, 1]
+                                              + g2 * cap_b[c_, 2] + tr)
                     dist = _segment_distance(ca, cb, i, j) - (cap_r[i] + cap_r[j])
-                if dist < best:
-                    best = dist
-                    if best <= 0.0:
-                        break
-            self_cl[k] = best
-            if best > 0.0:
-                hbest = math.inf
-                for h in range(hs_offset.shape[0]):
-                    for c_ in range(n_cap):
-                        if moving[c_]:
-                            da = (ca[c_, 0] * hs_normal[h, 0] + ca[c_, 1] * hs_normal[h, 1]
-                                  + ca[c_, 2] * hs_normal[h, 2])
-                            db = (cb[c_, 0] * hs_normal[h, 0] + cb[c_, 1] * hs_normal[h, 1]
-                                  + cb[c_, 2] * hs_normal[h, 2])
-                            cl = min(da, db) - hs_offset[h] - cap_r[c_]
-                            if cl < hbest:
-                                hbest = cl
-                hs_cl[k] = hbest
-        # Jacobian of the tool point and μ = sqrt(det(J Jᵀ)).
-        tip0 = rot[7, 0, 0] * tool[0] + rot[7, 0, 1] * tool[1] + rot[7, 0, 2] * tool[2] + pos[7, 0]
-        tip1 = rot[7, 1, 0] * tool[0] + rot[7, 1, 1] * tool[1] + rot[7, 1, 2] * tool[2] + pos[7, 1]
-        tip2 = rot[7, 2, 0] * tool[0] + rot[7, 2, 1] * tool[1] + rot[7, 2, 2] * tool[2] + pos[7, 2]
-        for i in range(7):
-            z0, z1, z2 = rot[i + 1, 0, 2], rot[i + 1, 1, 2], rot[i + 1, 2, 2]
-            dx0, dx1, dx2 = tip0 - pos[i + 1, 0], tip1 - pos[i + 1, 1], tip2 - pos[i + 1, 2]
-            jac[0, i] = z1 * dx2 - z2 * dx1
-            jac[1, i] = z2 * dx0 - z0 * dx2
-            jac[2, i] = z0 * dx1 - z1 * dx0
-            jac[3, i], jac[4, i], jac[5, i] = z0, z1, z2
-        for r_ in range(6):
-            for c_ in range(r_, 6):
-                acc = 0.0
-                for i in range(7):
-                    acc += jac[r_, i] * jac[c_, i]
-                jjt[r_, c_] = acc
-                jjt[c_, r_] = acc
-        mu[k] = math.sqrt(max(_det(jjt), 0.0))
+                    best[b] = min(best[b], dist)
+                p += 1
+        # Half-spaces (kept where self collision passed) and μ.
+        _halfspaces(lp, cap_row, cap_a, cap_b, cap_r, moving, hs_normal, hs_offset, hbest, nbu)
+        _manipulability(lp, acc, mub, nbu)
+        for b in range(nb):
+            kk = lane_k[b]
+            self_cl[kk] = best[b]
+            if best[b] > 0.0:
+                hs_cl[kk] = hbest[b]
+            mu[kk] = mub[b]
     return err, within, self_cl, hs_cl, mu
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _det(m: np.ndarray) -> float:
-    """Determinant by LU with partial pivoting (m is overwritten)."""
-    n = m.shape[0]
-    det = 1.0
-    for c in range(n):
-        p = c
-        for r in range(c + 1, n):
-            if abs(m[r, c]) > abs(m[p, c]):
-                p = r
-        if m[p, c] == 0.0:
-            return 0.0
-        if p != c:
-            for j in range(n):
-                m[c, j], m[p, j] = m[p, j], m[c, j]
-            det = -det
-        det *= m[c, c]
-        for r in range(c + 1, n):
-            f = m[r, c] / m[c, c]
-            for j in range(c, n):
-                m[r, j] -= f * m[c, j]
-    return det
