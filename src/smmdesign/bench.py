@@ -100,8 +100,8 @@ def smm_throughput(robot: Robot, n_targets: int, seed: int = 0) -> dict[str, flo
     points = 20000
     fl = np.repeat(flange, points // n_targets + 1, axis=0)[:points]
     q7 = rng.uniform(-np.pi, np.pi, size=(fl.shape[0],))
-    ik_kernel(fl[:10], q7[:10], *geom.kernel_args())
-    t_ik, _ = _median_time(lambda: ik_kernel(fl, q7, *geom.kernel_args()), 3)
+    ik_kernel(fl[:10], q7[:10], geom.packed)
+    t_ik, _ = _median_time(lambda: ik_kernel(fl, q7, geom.packed), 3)
     compute_smm_batch(robot, poses[:2])
     t_smm, smm = _median_time(lambda: compute_smm_batch(robot, poses, geometry=geom), 3)
     return {"smm_candidates_per_s": 8 * fl.shape[0] / t_ik, "configs_per_s": len(smm) / t_smm,

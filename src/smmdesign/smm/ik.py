@@ -40,10 +40,12 @@ class ArmGeometry:
     h: np.ndarray  # R6ᵀ e_z
     wrap_low: np.ndarray  # (7,) lower end of each joint's representative interval
 
-    def kernel_args(self) -> tuple[np.ndarray, ...]:
-        """Constants in the argument order of kernels.ik_kernel."""
-        return (self.r4, self.r5, self.r6, self.r7, self.p5, self.p7, self.c0, self.h,
-                np.array(self.k_b_c), self.shoulder, self.wrap_low)
+    @property
+    def packed(self) -> np.ndarray:
+        """The constants as one vector (61,), the layout kernels._ik_row reads."""
+        return np.concatenate([self.r4.ravel(), self.r5.ravel(), self.r6.ravel(),
+                               self.r7.ravel(), self.p5, self.p7, self.c0, self.h,
+                               np.array(self.k_b_c), self.shoulder, self.wrap_low]).astype(float)
 
     @staticmethod
     def from_robot(robot: Robot) -> ArmGeometry:
@@ -130,7 +132,8 @@ def ik_fixed_q7_margin(geom: ArmGeometry, flange_in_base: np.ndarray, q7: np.nda
 
     Returns:
         q (n, 8, 7) [rad] wrapped to each joint's representative interval, and margin (n, 8):
-        a branch exists where margin <= 0 (its square roots are real), inf where degenerate.
+        a branch exists where margin <= 0 (its square roots are real), inf where it would
+        exist but its ZYZ angles are degenerate (sin q2 = 0).
     """
     n = q7.shape[0]
     r_fl = flange_in_base[:, :3, :3]
@@ -171,7 +174,7 @@ def ik_fixed_q7_margin(geom: ArmGeometry, flange_in_base: np.ndarray, q7: np.nda
     q[..., 5] = q6[..., None]
     q[..., 6] = q7[:, None, None, None]
     margin = np.maximum(m4[:, None, None, None], m6[:, :, None, None])
-    margin = np.where(sb[..., None] > 1e-12, margin, np.inf)
+    margin = np.where((sb[..., None] > 1e-12) | (margin > 0.0), margin, np.inf)  # degenerate
     margin = np.where(m4[:, None, None, None] > 0.0, m4[:, None, None, None], margin)  # no wrist
     margin = np.broadcast_to(margin, (n, 2, 2, 2))
     q = wrap_angles(q.reshape(n, N_BRANCHES, 7), geom.wrap_low)

@@ -21,7 +21,7 @@ def _ik_margin(geom: ArmGeometry, flange: np.ndarray, q7: np.ndarray, backend: s
         from smmdesign.smm.kernels import ik_kernel
 
         return ik_kernel(np.ascontiguousarray(flange), np.ascontiguousarray(q7),
-                         *geom.kernel_args())
+                         geom.packed)
     return ik_fixed_q7_margin(geom, flange, q7)
 
 
@@ -164,7 +164,7 @@ def sample_sweep(geom: ArmGeometry, flange: np.ndarray, step_deg: float, max_gap
         from smmdesign.smm.sweep_kernel import sweep_kernel
 
         return sweep_kernel(np.ascontiguousarray(flange), grid, max_gap, min_width,
-                            MAX_DEPTH + 8, *geom.kernel_args())
+                            MAX_DEPTH + 8, geom.packed)
     tid = np.repeat(np.arange(m), n0)
     q7 = np.tile(grid, m)
     q, margin = _ik_margin(geom, flange[tid], q7, backend)

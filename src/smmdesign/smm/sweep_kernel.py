@@ -13,7 +13,7 @@ import math
 import numpy as np
 from numba import njit
 
-from smmdesign.smm.kernels import _fold_gap, _gap, _ik_row
+from smmdesign.smm.kernels import _adiff, _ik_row
 
 _RATIO = (math.sqrt(5.0) - 1.0) / 2.0
 _GOLDEN_STEPS = 40  # as refine._island_q7
@@ -21,18 +21,42 @@ _TWO_PI = 2.0 * math.pi
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _split(qa: np.ndarray, va: np.ndarray, qb: np.ndarray, vb: np.ndarray,
+def _gap_at(q: np.ndarray, i: int, bi: int, j: int, bj: int) -> float:  # pragma: no cover
+    """Max-norm joint distance of q[i, bi] and q[j, bj] (angles mod 2π)."""
+    g = 0.0
+    for m in range(7):
+        dlt = abs(_adiff(q[i, bi, m], q[j, bj, m]))
+        if dlt > g:
+            g = dlt
+    return g
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _end_gap(q: np.ndarray, v: np.ndarray, i: int, b: int) -> float:  # pragma: no cover
+    """kernels._fold_gap of sample i, branch b: distance to the nearer valid fold partner."""
+    best = math.inf
+    for flip in (4, 2):
+        p = b ^ flip
+        if v[i, p]:
+            g = _gap_at(q, i, b, i, p)
+            if g < best:
+                best = g
+    return best
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _split(q: np.ndarray, v: np.ndarray, i: int, j: int,
            max_gap: float) -> bool:  # pragma: no cover - compiled
-    """refine._split_needed for one interval (samples a, b)."""
+    """refine._split_needed for the interval between samples i and j."""
     for b in range(8):
-        if va[b] and vb[b]:
-            if _gap(qa[b], qb[b]) > max_gap:
+        if v[i, b] and v[j, b]:
+            if _gap_at(q, i, b, j, b) > max_gap:
                 return True
-        elif va[b]:
-            if _fold_gap(qa, va, b) > max_gap:
+        elif v[i, b]:
+            if _end_gap(q, v, i, b) > max_gap:
                 return True
-        elif vb[b]:
-            if _fold_gap(qb, vb, b) > max_gap:
+        elif v[j, b]:
+            if _end_gap(q, v, j, b) > max_gap:
                 return True
     return False
 
@@ -49,15 +73,12 @@ def _grow(q7: np.ndarray, q: np.ndarray, v: np.ndarray, need: int
 
 @njit(cache=True, error_model="numpy")
 def sweep_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width: float,
-                 max_levels: int, r4: np.ndarray, r5: np.ndarray, r6f: np.ndarray,
-                 r7: np.ndarray, p5: np.ndarray, p7: np.ndarray, c0: np.ndarray, h: np.ndarray,
-                 kbc: np.ndarray, shoulder: np.ndarray, wrap_low: np.ndarray
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray
-                            ]:  # pragma: no cover - compiled
+                 max_levels: int, consts: np.ndarray) -> tuple[np.ndarray, np.ndarray,
+                                                               np.ndarray, np.ndarray
+                                                               ]:  # pragma: no cover - compiled
     """(tid, q7, q (S, 8, 7), valid (S, 8)) of all targets, sorted by (tid, q7)."""
     m, n0 = flange.shape[0], grid.shape[0]
     step = grid[1] - grid[0]
-    scratch = np.empty((5, 3, 3))
     row_q, row_m = np.empty((8, 7)), np.empty(8)
     g_q, g_m = np.empty((n0, 8, 7)), np.empty((n0, 8))
     cand_x = np.empty(8 * n0)
@@ -75,8 +96,7 @@ def sweep_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width
     for t in range(m):
         fl = flange[t]
         for k in range(n0):
-            _ik_row(fl, grid[k], g_q[k], g_m[k], r4, r5, r6f, r7, p5, p7, c0, h, kbc, shoulder,
-                    wrap_low, scratch)
+            _ik_row(fl, grid[k], g_q[k], g_m[k], consts, -1)
         # Islands: branch pieces shorter than the grid step (refine._island_q7).
         n_cand = 0
         for k in range(n0):
@@ -90,11 +110,9 @@ def sweep_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width
                     continue
                 lo, hi = grid[k] - step, grid[k] + step
                 c, d = hi - _RATIO * (hi - lo), lo + _RATIO * (hi - lo)
-                _ik_row(fl, c, row_q, row_m, r4, r5, r6f, r7, p5, p7, c0, h, kbc, shoulder,
-                        wrap_low, scratch)
+                _ik_row(fl, c, row_q, row_m, consts, b)
                 fc = row_m[b]
-                _ik_row(fl, d, row_q, row_m, r4, r5, r6f, r7, p5, p7, c0, h, kbc, shoulder,
-                        wrap_low, scratch)
+                _ik_row(fl, d, row_q, row_m, consts, b)
                 fd = row_m[b]
                 best_x, best_f = (c, fc) if fc < fd else (d, fd)
                 for _ in range(_GOLDEN_STEPS):
@@ -107,8 +125,7 @@ def sweep_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width
                         lo = c
                         new_c, new_d = d, lo + _RATIO * (hi - lo)
                         x_new = new_d
-                    _ik_row(fl, x_new, row_q, row_m, r4, r5, r6f, r7, p5, p7, c0, h, kbc,
-                            shoulder, wrap_low, scratch)
+                    _ik_row(fl, x_new, row_q, row_m, consts, b)
                     fx = row_m[b]
                     if left:
                         fc, fd = fx, fc
@@ -135,8 +152,7 @@ def sweep_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width
                 gi += 1
             else:
                 l_q7[n] = islands[ii]
-                _ik_row(fl, islands[ii], l_q[n], row_m, r4, r5, r6f, r7, p5, p7, c0, h, kbc,
-                        shoulder, wrap_low, scratch)
+                _ik_row(fl, islands[ii], l_q[n], row_m, consts, -1)
                 for b in range(8):
                     l_v[n, b] = row_m[b] <= 0.0
                 ii += 1
@@ -154,7 +170,7 @@ def sweep_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width
                 a, bb, w, dep = st_l[top], st_r[top], st_w[top], st_d[top]
                 if dep >= max_levels or not w > min_width:
                     continue
-                if not _split(l_q[a], l_v[a], l_q[bb], l_v[bb], max_gap):
+                if not _split(l_q, l_v, a, bb, max_gap):
                     continue
                 w = w / 2
                 mid = l_q7[a] + w
@@ -163,8 +179,7 @@ def sweep_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width
                 if n_loc + 1 > l_q7.shape[0]:
                     l_q7, l_q, l_v = _grow(l_q7, l_q, l_v, n_loc + 1)
                 l_q7[n_loc] = mid
-                _ik_row(fl, mid, l_q[n_loc], row_m, r4, r5, r6f, r7, p5, p7, c0, h, kbc,
-                        shoulder, wrap_low, scratch)
+                _ik_row(fl, mid, l_q[n_loc], row_m, consts, -1)
                 for b in range(8):
                     l_v[n_loc, b] = row_m[b] <= 0.0
                 st_l[top], st_r[top], st_w[top], st_d[top] = n_loc, bb, w, dep + 1
