@@ -130,7 +130,7 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
     finite = np.isfinite(flange).all(axis=(1, 2))
     flange[~finite] = np.eye(4)
     flange[~finite, 0, 3] = 1e3  # unreachable placeholder: no samples
-    from smmdesign.smm.kernels import link_kernel
+    from smmdesign.smm.link_kernel import link_kernel
 
     tid, _, q, valid = sample_sweep(geom, flange, step_deg, max_gap_rad, backend)
     qk, target, node_branch, label, weight = link_kernel(tid, q, valid, max_gap_rad)

@@ -33,7 +33,7 @@ def _gap_at(q: np.ndarray, i: int, bi: int, j: int, bj: int) -> float:  # pragma
 
 @njit(cache=True, inline="always", error_model="numpy")
 def _end_gap(q: np.ndarray, v: np.ndarray, i: int, b: int) -> float:  # pragma: no cover
-    """kernels._fold_gap of sample i, branch b: distance to the nearer valid fold partner."""
+    """Distance of sample i, branch b to the nearer valid fold partner (refine._fold_gap)."""
     best = math.inf
     for flip in (4, 2):
         p = b ^ flip
