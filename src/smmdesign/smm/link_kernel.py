@@ -10,54 +10,36 @@ import math
 import numpy as np
 from numba import njit
 
-from smmdesign.smm.kernels import _adiff, _gap
-
-
-@njit(cache=True, error_model="numpy")
-def edge_kernel(q: np.ndarray, v: np.ndarray, nxt: np.ndarray, max_gap: float
-                ) -> np.ndarray:  # pragma: no cover - compiled
-    """Consecutive samples of each branch within max_gap (max-norm): linked (s, 8)."""
-    s = q.shape[0]
-    linked = np.zeros((s, 8), dtype=np.bool_)
-    for k in range(s):
-        j = nxt[k]
-        if j == k:
-            continue
-        for b in range(8):
-            if v[k, b] and v[j, b]:
-                linked[k, b] = _gap(q[k, b], q[j, b]) <= max_gap
-    return linked
-
-
-@njit(cache=True, error_model="numpy")
-def nearest_end_kernel(end_tid: np.ndarray, end_q: np.ndarray, max_gap: float
-                       ) -> np.ndarray:  # pragma: no cover - compiled
-    """For ends sorted by target: index of the nearest other end of the same target within
-    max_gap (max-norm, angles mod 2π), or -1."""
-    e = end_tid.shape[0]
-    out = np.full(e, -1, dtype=np.int64)
-    start = 0
-    while start < e:
-        stop = start
-        while stop < e and end_tid[stop] == end_tid[start]:
-            stop += 1
-        for i in range(start, stop):
-            best = math.inf
-            for j in range(start, stop):
-                if i != j:
-                    g = _gap(end_q[i], end_q[j])
-                    if g < best:
-                        best = g
-                        if g <= max_gap:
-                            out[i] = j
-            if best > max_gap:
-                out[i] = -1
-        start = stop
-    return out
+from smmdesign.smm.kernels import _adiff
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _dist(q: np.ndarray, i: int, j: int, b: int) -> float:
+def _gap_at(q: np.ndarray, i: int, j: int, b: int
+            ) -> float:  # pragma: no cover - compiled
+    """_gap(q[i, b], q[j, b]) from scalars (no array views); fast when nothing wraps."""
+    g = 0.0
+    for m in range(7):
+        a = abs(q[i, b, m] - q[j, b, m])
+        g = a if a > g else g
+    if g < math.pi:  # every (non-NaN) difference is in range: _adiff(x, y) == x - y
+        return g
+    g = 0.0
+    for m in range(7):
+        dlt = abs(_adiff(q[i, b, m], q[j, b, m]))
+        if dlt > g:
+            g = dlt
+    return g
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _dist(q: np.ndarray, i: int, j: int, b: int) -> float:  # pragma: no cover - compiled
+    """Euclidean norm of _adiff(q[j, b], q[i, b]), summed in joint order."""
+    acc = 0.0
+    for m in range(7):
+        d = q[j, b, m] - q[i, b, m]
+        acc += d * d
+    if acc < math.pi * math.pi:  # every |difference| < π: _adiff(x, y) == x - y
+        return math.sqrt(acc)
     acc = 0.0
     for m in range(7):
         dlt = _adiff(q[j, b, m], q[i, b, m])
@@ -66,55 +48,97 @@ def _dist(q: np.ndarray, i: int, j: int, b: int) -> float:
 
 
 @njit(cache=True, error_model="numpy")
-def thin_kernel(q: np.ndarray, valid: np.ndarray, nxt: np.ndarray, prv: np.ndarray,
-                linked: np.ndarray, max_gap: float
-                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray
-                           ]:  # pragma: no cover - compiled
-    """Walk each branch curve (chains of linked consecutive samples, open or closed) and keep
-    only the samples needed to bound the spacing of kept samples by max_gap (greedy).
-
-    Returns keep (s, 8) and the edges between consecutive kept samples: (sample_a, sample_b,
-    branch, Euclidean length).
-    """
-    s = q.shape[0]
-    keep = np.zeros((s, 8), dtype=np.bool_)
-    visited = np.zeros((s, 8), dtype=np.bool_)
-    cap = s * 8 + 1
-    ea = np.empty(cap, dtype=np.int64)
-    eb = np.empty(cap, dtype=np.int64)
-    ebr = np.empty(cap, dtype=np.int64)
-    el = np.empty(cap)
-    ne = 0
-    for pass_ in range(2):  # 0: open chains from their start, 1: closed loops
+def edge_kernel(q: np.ndarray, v: np.ndarray, start: int, stop: int, max_gap: float,
+                linked: np.ndarray) -> None:  # pragma: no cover - compiled
+    """One target (samples start..stop-1): linked[i * 8 + b] = sample start + i and its cyclic
+    successor are both valid on branch b and within max_gap (max-norm)."""
+    for k in range(start, stop):
+        j = k + 1 if k + 1 < stop else start
         for b in range(8):
-            for k in range(s):
-                if not valid[k, b] or visited[k, b]:
-                    continue
-                if pass_ == 0 and prv[k] != k and linked[prv[k], b]:
-                    continue
-                start = k
-                visited[k, b] = True
-                keep[k, b] = True
-                last = k
-                cur = k
-                while linked[cur, b]:
-                    nx = nxt[cur]
-                    if nx == start:
-                        ea[ne], eb[ne], ebr[ne], el[ne] = last, start, b, _dist(q, last, start, b)
-                        ne += 1
+            ok = False
+            if j != k and v[k, b] and v[j, b]:
+                ok = _gap_at(q, k, j, b) <= max_gap
+            linked[(k - start) * 8 + b] = ok
+
+
+@njit(cache=True, error_model="numpy")
+def thin_kernel(q: np.ndarray, v: np.ndarray, start: int, stop: int, b: int, max_gap: float,
+                linked: np.ndarray, kept: np.ndarray, length: np.ndarray, n_kept: int
+                ) -> int:  # pragma: no cover - compiled
+    """Thin the curves of branch b of one target (samples start..stop-1): walk each chain of
+    linked consecutive samples (open, or closed around the q7 circle) and keep only the
+    samples needed to bound the spacing of kept samples by max_gap (greedy from the chain's
+    start; a closed loop starts at sample `start`).
+
+    Appends the kept samples to kept[n_kept:] in walk order (q7 order, rotated so that no
+    open chain wraps around) as (sample * 8 + b) * 4 + flags (1: first of a chain, 2: the
+    chain is closed), and to length[n_kept:] the length of the edge from the previous kept
+    sample (for the first of a closed chain: from the last one). Returns the new n_kept.
+    """
+    n = stop - start
+    r = 0  # walk order: i = r, r + 1, ... cyclically
+    closed = False
+    if linked[(n - 1) * 8 + b]:  # start at the chain through the q7 wrap-around, if any
+        c = n - 1
+        while c > 0 and linked[(c - 1) * 8 + b]:
+            c -= 1
+        closed = c == 0
+        r = c
+    p = 0  # walk position of sample i = (r + p) mod n
+    while p < n:
+        i = r + p if r + p < n else r + p - n
+        if v[start + i, b]:  # chain start: keep it and walk the chain
+            head = n_kept
+            kept[n_kept] = ((start + i) * 8 + b) * 4 + (3 if closed else 1)
+            n_kept += 1
+            last = i
+            cur = i
+            while linked[cur * 8 + b]:
+                p += 1
+                if p == n:  # closed loop: back at its start
+                    length[head] = _dist(q, start + last, start + i, b)
+                    break
+                cur = cur + 1 if cur + 1 < n else 0
+                if linked[cur * 8 + b]:  # drop cur if its successor is within max_gap of last
+                    succ = cur + 1 if cur + 1 < n else 0
+                    if _gap_at(q, start + last, start + succ, b) <= max_gap:
+                        continue
+                kept[n_kept] = ((start + cur) * 8 + b) * 4
+                length[n_kept] = _dist(q, start + last, start + cur, b)
+                n_kept += 1
+                last = cur
+        p += 1
+    return n_kept
+
+
+@njit(cache=True, error_model="numpy")
+def nearest_end_kernel(q: np.ndarray, start: int, ends: np.ndarray, max_gap: float
+                       ) -> np.ndarray:  # pragma: no cover - compiled
+    """For the ends of one target, as sorted local slots (k - start) * 8 + b: index of the
+    nearest other end within max_gap (max-norm, angles mod 2π; the first of equal ones),
+    or -1."""
+    e = ends.shape[0]
+    eq = np.empty((e, 7))  # the ends' joint angles, q7 (which tells most ends apart) first
+    for i in range(e):
+        for m in range(7):
+            eq[i, m] = q[start + ends[i] // 8, ends[i] % 8, 6 - m]
+    out = np.full(e, -1, dtype=np.int64)
+    for i in range(e):
+        best = math.inf
+        for j in range(e):
+            if i == j:
+                continue
+            g = 0.0  # _gap, stopped once j can no longer be the nearest within max_gap
+            for m in range(7):
+                dlt = abs(_adiff(eq[i, m], eq[j, m]))
+                if dlt > g:
+                    g = dlt
+                    if g > max_gap or g >= best:
                         break
-                    visited[nx, b] = True
-                    drop = False
-                    if linked[nx, b]:
-                        succ = nxt[nx]
-                        drop = _gap(q[last, b], q[succ, b]) <= max_gap
-                    if not drop:
-                        keep[nx, b] = True
-                        ea[ne], eb[ne], ebr[ne], el[ne] = last, nx, b, _dist(q, last, nx, b)
-                        ne += 1
-                        last = nx
-                    cur = nx
-    return keep, ea[:ne], eb[:ne], ebr[:ne], el[:ne]
+            if g < best and g <= max_gap:
+                best = g
+                out[i] = j
+    return out
 
 
 @njit(cache=True, error_model="numpy")
@@ -131,104 +155,147 @@ def link_kernel(tid: np.ndarray, q: np.ndarray, valid: np.ndarray, max_gap: floa
                            ]:  # pragma: no cover - compiled
     """Curves through the valid (sample, branch) nodes of samples sorted by (tid, q7).
 
+    Per target and branch, consecutive samples (cyclic in q7) within max_gap are linked into
+    chains, which are thinned (kept spacing ≤ max_gap); chain ends are joined to the nearest
+    other end of the same target within max_gap. Arc weight: half the length of each
+    incident edge.
+
     Returns, for the kept nodes ordered by (target, branch, q7): q (K, 7), target, branch,
     component (numbered from 0 per target in order of first appearance) and arc weight.
     """
     s = tid.shape[0]
-    nxt = np.empty(s, dtype=np.int64)
-    prv = np.empty(s, dtype=np.int64)
-    first = 0
+    n_valid = 0
+    longest = 0
+    n_tgt = 0
+    start = 0
     for k in range(s):
-        if k == 0 or tid[k] != tid[k - 1]:
-            first = k
-        nxt[k] = first if k + 1 == s or tid[k + 1] != tid[k] else k + 1  # cyclic per target
-        prv[nxt[k]] = k
-    linked = edge_kernel(q, valid, nxt, max_gap)
-    keep, sa, sb, sbr, el = thin_kernel(q, valid, nxt, prv, linked, max_gap)
-    node = np.full((s, 8), -1, dtype=np.int64)
-    n_nodes = 0
-    for k in range(s):
+        if k + 1 == s or tid[k + 1] != tid[k]:
+            longest = max(longest, k + 1 - start)
+            n_tgt += 1
+            start = k + 1
         for b in range(8):
-            if keep[k, b]:
-                node[k, b] = n_nodes
-                n_nodes += 1
-    node_sample = np.empty(n_nodes, dtype=np.int64)
-    node_branch = np.empty(n_nodes, dtype=np.int64)
-    for k in range(s):
-        for b in range(8):
-            if keep[k, b]:
-                node_sample[node[k, b]], node_branch[node[k, b]] = k, b
-    n_thin = sa.shape[0]
-    ea = np.empty(n_thin + n_nodes, dtype=np.int64)
-    eb = np.empty(n_thin + n_nodes, dtype=np.int64)
-    length = np.empty(n_thin + n_nodes)
-    degree = np.zeros(n_nodes, dtype=np.int64)
-    for e in range(n_thin):
-        ea[e], eb[e], length[e] = node[sa[e], sbr[e]], node[sb[e], sbr[e]], el[e]
-        degree[ea[e]] += 1
-        degree[eb[e]] += 1
-    n_edges = n_thin
-    # Curve ends joined to the nearest other end of the same target within max_gap.
-    ends = np.flatnonzero(degree < 2)
-    if ends.shape[0] > 1:
-        end_tid = tid[node_sample[ends]]
-        end_q = np.empty((ends.shape[0], 7))
-        for i in range(ends.shape[0]):
-            end_q[i] = q[node_sample[ends[i]], node_branch[ends[i]]]
-        nearest = nearest_end_kernel(end_tid, end_q, max_gap)
-        key = np.empty(ends.shape[0], dtype=np.int64)
-        n_key = 0
-        for i in range(ends.shape[0]):
-            if nearest[i] >= 0:
-                u, w = ends[i], ends[nearest[i]]
-                key[n_key] = min(u, w) * n_nodes + max(u, w)
-                n_key += 1
-        key = np.unique(key[:n_key])
-        for p in range(key.shape[0]):
-            u, w = key[p] // n_nodes, key[p] % n_nodes
-            acc = 0.0
-            for j in range(7):
-                dlt = _adiff(q[node_sample[u], node_branch[u], j],
-                             q[node_sample[w], node_branch[w], j])
-                acc += dlt * dlt
-            ea[n_edges], eb[n_edges], length[n_edges] = u, w, math.sqrt(acc)
-            n_edges += 1
-    # Arc weights (half of each incident edge) and components (union-find).
-    wa = np.zeros(n_nodes)
-    wb = np.zeros(n_nodes)
-    parent = np.arange(n_nodes)
-    for e in range(n_edges):
-        wa[ea[e]] += length[e]
-        wb[eb[e]] += length[e]
-        ra, rb = _root(parent, ea[e]), _root(parent, eb[e])
-        if ra != rb:
-            parent[max(ra, rb)] = min(ra, rb)
-    # Output in (target, branch, q7) order.
-    out_q = np.empty((n_nodes, 7))
-    out_t = np.empty(n_nodes, dtype=np.int64)
-    out_b = np.empty(n_nodes, dtype=np.int64)
-    out_c = np.empty(n_nodes, dtype=np.int64)
-    out_w = np.empty(n_nodes)
-    label = np.full(n_nodes, -1, dtype=np.int64)
-    n = 0
+            n_valid += valid[k, b]
+    size = longest * 8
+    # Pass 1, per target: link and thin; kept nodes in (target, branch, walk) order.
+    linked = np.empty(size, dtype=np.bool_)
+    kept = np.empty(n_valid, dtype=np.int64)
+    length = np.empty(n_valid)
+    tgt = np.empty(n_tgt + 1, dtype=np.int64)  # first sample of each target
+    tkept = np.empty(n_tgt + 1, dtype=np.int64)  # first kept node of each target
+    n_kept = 0
+    t = 0
     start = 0
     while start < s:
-        stop = start
+        stop = start + 1
         while stop < s and tid[stop] == tid[start]:
             stop += 1
-        n_comp = 0
+        tgt[t], tkept[t] = start, n_kept
+        edge_kernel(q, valid, start, stop, max_gap, linked)
         for b in range(8):
-            for k in range(start, stop):
-                i = node[k, b]
-                if i < 0:
+            n_kept = thin_kernel(q, valid, start, stop, b, max_gap, linked, kept, length,
+                                 n_kept)
+        t += 1
+        start = stop
+    tgt[t], tkept[t] = s, n_kept
+    # Pass 2, per target: outputs, edges, end joins, components. A node's output index is
+    # its index in kept with each branch's walk order rotated back to q7 order.
+    out_q = np.empty((n_kept, 7))
+    out_t = np.empty(n_kept, dtype=np.int64)
+    out_b = np.empty(n_kept, dtype=np.int64)
+    out_c = np.empty(n_kept, dtype=np.int64)
+    out_w = np.empty(n_kept)
+    # By node offset in the target: summed lengths of the edges of which the node is the
+    # first (wa) and second (wb) node, chain number; by chain: union-find parent, label.
+    wa = np.empty(size)
+    wb = np.empty(size)
+    chain = np.empty(size, dtype=np.int64)
+    parent = np.empty(size, dtype=np.int64)
+    label = np.empty(size, dtype=np.int64)
+    ends = np.empty(size, dtype=np.int64)  # local slot * size + node offset
+    for t in range(n_tgt):
+        start, t0, t1 = tgt[t], tkept[t], tkept[t + 1]
+        n_chain = 0
+        n_end = 0
+        lo = t0
+        while lo < t1:  # one branch: kept[lo:hi]
+            b = (kept[lo] >> 2) & 7
+            hi = lo + 1
+            while hi < t1 and (kept[hi] >> 2) & 7 == b:
+                hi += 1
+            split = lo + 1  # kept[lo:hi] is in q7 order rotated: find where it wraps
+            while split < hi and kept[split] > kept[split - 1]:
+                split += 1
+            first_o = first_k = first_p = last_o = last_k = 0
+            closed = False
+            for p in range(lo, hi):
+                o = lo - t0 + (p - split if p >= split else p - split + hi - lo)
+                k = kept[p] >> 5
+                wa[o] = 0.0
+                wb[o] = 0.0
+                if kept[p] & 1:  # first of a chain
+                    first_o, first_k, first_p = o, k, p
+                    closed = kept[p] & 2 != 0
+                    n_chain += 1
+                else:  # edge from the previous kept node
+                    wa[last_o] += length[p]
+                    wb[o] += length[p]
+                chain[o] = n_chain - 1
+                for m in range(7):
+                    out_q[t0 + o, m] = q[k, b, m]
+                out_t[t0 + o], out_b[t0 + o] = tid[start], b
+                last_o, last_k = o, k
+                if p + 1 == hi or kept[p + 1] & 1:  # last of its chain
+                    if closed:  # edge back to the loop's start
+                        wa[last_o] += length[first_p]
+                        wb[first_o] += length[first_p]
+                    else:  # open chain: its ends have degree < 2
+                        ends[n_end] = ((first_k - start) * 8 + b) * size + first_o
+                        n_end += 1
+                        if last_o != first_o:
+                            ends[n_end] = ((last_k - start) * 8 + b) * size + last_o
+                            n_end += 1
+            lo = hi
+        for c in range(n_chain):
+            parent[c] = c
+            label[c] = -1
+        # Ends joined to the nearest other end within max_gap, in (min, max) node order.
+        if n_end > 1:
+            e = np.sort(ends[:n_end])
+            nearest = nearest_end_kernel(q, start, e // size, max_gap)
+            key = np.empty(n_end, dtype=np.int64)
+            n_key = 0
+            for i in range(n_end):
+                if nearest[i] >= 0:
+                    key[n_key] = min(i, nearest[i]) * n_end + max(i, nearest[i])
+                    n_key += 1
+            key = np.sort(key[:n_key])
+            for p in range(n_key):
+                if p > 0 and key[p] == key[p - 1]:
                     continue
-                r = _root(parent, i)
+                xu, ou = divmod(e[key[p] // n_end], size)
+                xw, ow = divmod(e[key[p] % n_end], size)
+                ku, bu, kw, bw = start + xu // 8, xu % 8, start + xw // 8, xw % 8
+                acc = 0.0
+                for j in range(7):
+                    dlt = _adiff(q[ku, bu, j], q[kw, bw, j])
+                    acc += dlt * dlt
+                d = math.sqrt(acc)
+                wa[ou] += d
+                wb[ow] += d
+                ru, rw = _root(parent, chain[ou]), _root(parent, chain[ow])
+                if ru != rw:
+                    parent[max(ru, rw)] = min(ru, rw)
+        # Components numbered in order of first appearance; arc weights.
+        n_comp = 0
+        c, lab = -1, -1
+        for o in range(t1 - t0):
+            if chain[o] != c:  # a chain's nodes are (mostly) consecutive here
+                c = chain[o]
+                r = _root(parent, c)
                 if label[r] < 0:
                     label[r] = n_comp
                     n_comp += 1
-                out_q[n] = q[k, b]
-                out_t[n], out_b[n], out_c[n] = tid[k], b, label[r]
-                out_w[n] = 0.5 * (wa[i] + wb[i])
-                n += 1
-        start = stop
+                lab = label[r]
+            out_c[t0 + o] = lab
+            out_w[t0 + o] = 0.5 * (wa[o] + wb[o])
     return out_q, out_t, out_b, out_c, out_w
