@@ -249,10 +249,18 @@ def ik_kernel(flange: np.ndarray, q7: np.ndarray, consts: np.ndarray
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _gap(qa: np.ndarray, qb: np.ndarray) -> float:
+def _gap_at(q: np.ndarray, i: int, bi: int, j: int, bj: int) -> float:  # pragma: no cover
+    """Max-norm joint distance of q[i, bi] and q[j, bj], angles mod 2π, read as scalars (no
+    array views); fast when no difference needs wrapping (then _adiff(x, y) == x - y)."""
     g = 0.0
-    for j in range(qa.shape[0]):
-        dlt = abs(_adiff(qa[j], qb[j]))
+    for m in range(7):
+        a = abs(q[i, bi, m] - q[j, bj, m])
+        g = a if a > g else g
+    if g < math.pi:  # every (non-NaN) difference is in range
+        return g
+    g = 0.0
+    for m in range(7):
+        dlt = abs(_adiff(q[i, bi, m], q[j, bj, m]))
         if dlt > g:
             g = dlt
     return g

@@ -10,25 +10,7 @@ import math
 import numpy as np
 from numba import njit
 
-from smmdesign.smm.kernels import _adiff
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _gap_at(q: np.ndarray, i: int, j: int, b: int
-            ) -> float:  # pragma: no cover - compiled
-    """_gap(q[i, b], q[j, b]) from scalars (no array views); fast when nothing wraps."""
-    g = 0.0
-    for m in range(7):
-        a = abs(q[i, b, m] - q[j, b, m])
-        g = a if a > g else g
-    if g < math.pi:  # every (non-NaN) difference is in range: _adiff(x, y) == x - y
-        return g
-    g = 0.0
-    for m in range(7):
-        dlt = abs(_adiff(q[i, b, m], q[j, b, m]))
-        if dlt > g:
-            g = dlt
-    return g
+from smmdesign.smm.kernels import _adiff, _gap_at
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -57,7 +39,7 @@ def edge_kernel(q: np.ndarray, v: np.ndarray, start: int, stop: int, max_gap: fl
         for b in range(8):
             ok = False
             if j != k and v[k, b] and v[j, b]:
-                ok = _gap_at(q, k, j, b) <= max_gap
+                ok = _gap_at(q, k, b, j, b) <= max_gap
             linked[(k - start) * 8 + b] = ok
 
 
@@ -101,7 +83,7 @@ def thin_kernel(q: np.ndarray, v: np.ndarray, start: int, stop: int, b: int, max
                 cur = cur + 1 if cur + 1 < n else 0
                 if linked[cur * 8 + b]:  # drop cur if its successor is within max_gap of last
                     succ = cur + 1 if cur + 1 < n else 0
-                    if _gap_at(q, start + last, start + succ, b) <= max_gap:
+                    if _gap_at(q, start + last, b, start + succ, b) <= max_gap:
                         continue
                 kept[n_kept] = ((start + cur) * 8 + b) * 4
                 length[n_kept] = _dist(q, start + last, start + cur, b)

@@ -13,22 +13,11 @@ import math
 import numpy as np
 from numba import njit
 
-from smmdesign.smm.kernels import _adiff, _ik_row
+from smmdesign.smm.kernels import _gap_at, _ik_row
 
 _RATIO = (math.sqrt(5.0) - 1.0) / 2.0
 _GOLDEN_STEPS = 40  # as refine._island_q7
 _TWO_PI = 2.0 * math.pi
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _gap_at(q: np.ndarray, i: int, bi: int, j: int, bj: int) -> float:  # pragma: no cover
-    """Max-norm joint distance of q[i, bi] and q[j, bj] (angles mod 2π)."""
-    g = 0.0
-    for m in range(7):
-        dlt = abs(_adiff(q[i, bi, m], q[j, bj, m]))
-        if dlt > g:
-            g = dlt
-    return g
 
 
 @njit(cache=True, inline="always", error_model="numpy")
