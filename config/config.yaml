@@ -3,6 +3,8 @@
 # workflow/schemas/config.schema.yaml, which is also where each key is described.
 # Lengths in metres; angles in degrees where the key ends in _deg, else radians.
 
+results: results                  # folder of every output (another study: another folder)
+
 robot:
   urdf: null                      # URDF of the arm; null = the package's xArm7 (capsule collisions)
   tool_offset: [0.0, 0.0, 0.172]  # tool point in the flange frame [m]: xArm Gripper TCP
@@ -60,18 +62,18 @@ smm:
   #   seed: 0                     # seed of the random IK starts
 
 design:
-  space:                          # the discretized search space (paper's Table of the grid)
-    x: {min: -0.05, max: 0.70, step: 0.025}        # forward offset [m]
-    y: {min: 0.20, max: 0.50, step: 0.025}         # half shoulder width [m]
-    z: {min: 0.20, max: 1.00, step: 0.025}         # shoulder height [m]
-    pitch_deg: {min: -90.0, max: 90.0, step: 5.0}  # pitch theta [deg]
-    camber_deg: {min: -90.0, max: 90.0, step: 5.0} # mirrored camber xi [deg]
-  expert:                         # the human expert's design E
-    x: 0.175                      # [m]
-    y: 0.35                       # [m]
-    z: 0.4                        # [m]
-    pitch_deg: 0.0                # [deg]
-    camber_deg: 0.0               # [deg]
+  parameterization: dual_arm      # the paper's two mirrored arms; table: one arm on a table,
+                                  #   rho = (x, y, z, tilt_deg) (smmdesign.design.TableMount)
+  space: {}                       # the discretized search space; a field left out takes the
+                                  #   parameterization's grid, for dual_arm the paper's table:
+  #   x: {min: -0.05, max: 0.70, step: 0.025}        # forward offset [m]
+  #   y: {min: 0.20, max: 0.50, step: 0.025}         # half shoulder width [m]
+  #   z: {min: 0.20, max: 1.00, step: 0.025}         # shoulder height [m]
+  #   pitch_deg: {min: -90.0, max: 90.0, step: 5.0}  # pitch theta [deg]
+  #   camber_deg: {min: -90.0, max: 90.0, step: 5.0} # mirrored camber xi [deg]
+  expert: {}                      # the human expert's design E; {} = the parameterization's,
+                                  #   for dual_arm the paper's x 0.175, y 0.35, z 0.4 [m],
+                                  #   pitch 0, camber 0 [deg]
 
 optimizer:
   metrics: [MD, M, SR-MD, MD-E]   # one PSO run and design each: MD density, M maximum,

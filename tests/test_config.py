@@ -15,6 +15,7 @@ from smmdesign.config import (
     schema_path,
     validate_config,
 )
+from smmdesign.design import DesignSettings
 from smmdesign.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -26,8 +27,10 @@ def test_config_yaml_equals_schema_defaults() -> None:
 
 def test_paper_defaults() -> None:
     cfg = default_config()
-    assert cfg["design"]["space"]["x"] == {"min": -0.05, "max": 0.70, "step": 0.025}
-    assert cfg["design"]["expert"] == {"x": 0.175, "y": 0.35, "z": 0.4, "pitch_deg": 0.0,
+    design = DesignSettings.from_config(cfg["design"])
+    assert design.space.to_config()["x"] == {"min": -0.05, "max": 0.70, "step": 0.025}
+    assert design.parameterization.to_dict(design.expert) == {
+        "x": 0.175, "y": 0.35, "z": 0.4, "pitch_deg": 0.0,
                                        "camber_deg": 0.0}
     assert cfg["optimizer"]["pso"]["inertia"] == 0.5
     assert cfg["tasks"]["n_pairs"] == 20 and cfg["tasks"]["n_heldout"] == 10

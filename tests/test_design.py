@@ -158,8 +158,8 @@ def test_contains():
 
 @pytest.mark.parametrize(("field", "entry", "match"), [
     ("y", {"min": 0.2, "max": 0.5, "step": 0.0}, r"design\.space\.y\.step = 0\.0 must be > 0"),
-    ("x", {"min": 0.7, "max": -0.05, "step": 0.025}, r"design\.space\.x: min = 0\.7"),
-    ("z", {"min": 0.2, "max": 1.0, "step": 0.3}, r"design\.space\.z\.step = 0\.3 must divide"),
+    ("x", {"min": 0.7, "max": -0.05, "step": 0.025}, r"'design\.space\.x': min 0\.7 >= max -0\.05"),
+    ("z", {"min": 0.2, "max": 1.0, "step": 0.3}, r"'design\.space\.z\.step': 0\.3 does not divide"),
     ("pitch_deg", {"min": -90, "max": 90}, r"design\.space\.pitch_deg\.step is missing"),
     ("camber_deg", {"min": -90, "max": "90", "step": 5}, r"camber_deg\.max must be a number"),
 ])
@@ -237,8 +237,8 @@ def test_immobile_part_reaches_the_shoulder(robot):
     assert radius[-1] == pytest.approx(robot.capsules.radius[robot.capsules.link == 1].max())
     assert len(radius) == 1 + np.sum(robot.capsules.link == 0)
     world = immobile_capsules_in_world(robot, EXPERT)
-    np.testing.assert_allclose(world["b0"][-1], [0.175 + 0.267, 0.35, 0.4], atol=1e-12)
-    np.testing.assert_allclose(world["b1"][-1], [0.175 + 0.267, -0.35, 0.4], atol=1e-12)
+    np.testing.assert_allclose(world["b"][0, -1], [0.175 + 0.267, 0.35, 0.4], atol=1e-12)
+    np.testing.assert_allclose(world["b"][1, -1], [0.175 + 0.267, -0.35, 0.4], atol=1e-12)
 
 
 def test_shoulder_clearances_with_stand_in_ridge(robot):
@@ -262,9 +262,9 @@ def test_arm_clearance_against_sampled_capsules(robot):
     for i in range(len(rho)):
         best = np.inf
         for j, rj in enumerate(world["radius"]):
-            pj = world["a0"][i, j] + t * (world["b0"][i, j] - world["a0"][i, j])
+            pj = world["a"][i, 0, j] + t * (world["b"][i, 0, j] - world["a"][i, 0, j])
             for k, rk in enumerate(world["radius"]):
-                pk = world["a1"][i, k] + t * (world["b1"][i, k] - world["a1"][i, k])
+                pk = world["a"][i, 1, k] + t * (world["b"][i, 1, k] - world["a"][i, 1, k])
                 d = np.sqrt(((pj[:, None] - pk[None]) ** 2).sum(-1)).min()
                 best = min(best, d - rj - rk)
         assert clear[i] <= best + 1e-12

@@ -7,12 +7,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from smmdesign.design import SearchSpace
+from smmdesign.design import DESIGN_FIELDS, SearchSpace
 from smmdesign.errors import ArtifactError, ConfigError
 from smmdesign.optimize.landscape import LandscapeSettings, merge_shards, write_landscape
 from smmdesign.optimize.objective import SR_TIE, base_metric, is_expected, objective_of
 from smmdesign.optimize.pareto import non_dominated
 from smmdesign.task.generator import taskset_seed
+
+
+def _steps(*values: float) -> tuple[tuple[str, float], ...]:
+    """LandscapeSettings.step for the paper's five fields."""
+    return tuple(zip(DESIGN_FIELDS, values, strict=True))
 
 
 def test_objectives_of_the_optimizer_metrics() -> None:
@@ -40,7 +45,7 @@ def test_non_dominated_against_brute_force() -> None:
 
 def test_landscape_subgrid_and_shards_cover_it_once() -> None:
     space = SearchSpace.paper()
-    settings = LandscapeSettings(step=(0.15, 0.1, 0.2, 30.0, 30.0), shards=7)
+    settings = LandscapeSettings(step=_steps(0.15, 0.1, 0.2, 30.0, 30.0), shards=7)
     sub = settings.subgrid(space)
     assert sub.shape == (6, 4, 5, 7, 7)
     designs = np.concatenate([settings.shard_designs(space, k) for k in range(7)])
@@ -48,14 +53,14 @@ def test_landscape_subgrid_and_shards_cover_it_once() -> None:
     assert len(np.unique(np.asarray(space.index(designs)), axis=0)) == 5880  # each once
     assert np.all(space.contains(designs))
     with pytest.raises(ConfigError, match="landscape.step.x"):
-        LandscapeSettings(step=(0.04, 0.1, 0.2, 30.0, 30.0)).subgrid(space)  # not 0.025 k
+        LandscapeSettings(step=_steps(0.04, 0.1, 0.2, 30.0, 30.0)).subgrid(space)  # not 0.025 k
     with pytest.raises(ConfigError, match="landscape.step"):
-        LandscapeSettings(step=(0.1, 0.1, 0.2, 30.0, 30.0)).subgrid(space)  # 0.75 / 0.1
+        LandscapeSettings(step=_steps(0.1, 0.1, 0.2, 30.0, 30.0)).subgrid(space)  # 0.75 / 0.1
 
 
 def test_merge_refuses_missing_or_foreign_shards(tmp_path: Path) -> None:
     space = SearchSpace.paper()
-    settings = LandscapeSettings(step=(0.375, 0.3, 0.4, 90.0, 90.0), shards=3)
+    settings = LandscapeSettings(step=_steps(0.375, 0.3, 0.4, 90.0, 90.0), shards=3)
     n = settings.subgrid(space).n_points
     paths = []
     for k in range(3):
@@ -64,13 +69,13 @@ def test_merge_refuses_missing_or_foreign_shards(tmp_path: Path) -> None:
                                                               "success_rate")}
         values["shoulders_feasible"] = np.ones(len(designs), bool)
         paths.append(tmp_path / f"{k}.h5")
-        write_landscape(paths[-1], space, settings.step, designs, values, {"a": 1}, n, k, 3)
+        write_landscape(paths[-1], space, settings.step_for(space).tolist(), designs, values, {"a": 1}, n, k, 3)
     merged = merge_shards(paths[::-1])
     assert len(merged["rho"]) == n and merged["md"][0] == 0.0 and merged["md"][-1] == 2.0
     with pytest.raises(ArtifactError, match="not 0..2"):
         merge_shards(paths[:2])
     designs = settings.shard_designs(space, 2)
-    write_landscape(paths[2], space, settings.step, designs,
+    write_landscape(paths[2], space, settings.step_for(space).tolist(), designs,
                     {**{c: np.zeros(len(designs)) for c in ("md", "m", "sr_md",
                                                             "success_rate")},
                      "shoulders_feasible": np.ones(len(designs), bool)}, {"a": 2}, n, 2, 3)
@@ -95,7 +100,7 @@ def test_equal_time_baseline_gets_the_pso_runs_time(tmp_path: Path) -> None:
     st = StudySettings.from_config(load_config(Path(__file__).parents[1] / "config/test.yaml"))
     study.tasks(st.tasks, st.environment.ridge, "train", tmp_path / "train.h5")
     write_design_json(tmp_path / "MD.json", "MD", np.zeros(5), 0.0, 10, 0.5)
-    study.baseline(st.robot, st.environment, st.space, st.baseline, st.task_metric,
+    study.baseline(st.robot, st.environment, st.design, st.baseline, st.task_metric,
                    tmp_path / "train.h5", tmp_path / "B-t.json", method="B-t",
                    pso_design=tmp_path / "MD.json")
     design = read_design_json(tmp_path / "B-t.json")

@@ -321,7 +321,7 @@ def test_tasks_and_expert_rules(tmp_path: Path) -> None:
     d = cfg["tasks"]["peduncle_offset"]
     np.testing.assert_allclose(train.C[:, :3, 3], train.P[:, :3, 3] + d * train.P[:, :3, 1],
                                atol=1e-12)
-    study.expert(st.robot, st.environment, st.smm, st.task_metric, st.expert, tmp_path / "train.h5",
+    study.expert(st.robot, st.environment, st.smm, st.task_metric, st.design, tmp_path / "train.h5",
                  tmp_path / "E.json")
     design = read_design_json(tmp_path / "E.json")
     np.testing.assert_allclose(design["rho"], [0.175, 0.35, 0.4, 0.0, 0.0])
@@ -361,9 +361,9 @@ def _fake_core(monkeypatch: pytest.MonkeyPatch) -> None:
                                      pair_m=np.full(n, 0.08 * score), reachable=reach,
                                      best_q=np.zeros((n, 2, 7)), paper_success_rate=1.0,
                                      pair_feasible=np.ones(n, bool),
-                                     compatible_fraction=np.ones(n))
+                                     compatible_fraction=np.ones(n), arm_targets=("P", "C"))
 
-    def write_smm_cache(path, evaluation, rho, settings, robot, pepper_arm=0):
+    def write_smm_cache(path, evaluation, rho, settings, robot, parameterization=None):
         with h5py.File(path, "w") as f:
             f.attrs["complete"] = True
 
@@ -387,7 +387,7 @@ def test_optimize_and_smm_rules_with_a_fake_core(tmp_path: Path,
     study.tasks(st.tasks, st.environment.ridge, "train", tmp_path / "train.h5")
     paths = {k: tmp_path / f"MD_{k}" for k in ("design.json", "history.csv", "cache.h5")}
     scoring = (st.robot, st.environment, st.smm, st.task_metric)
-    study.optimize(*scoring, st.space, st.pso, "MD", tmp_path / "train.h5",
+    study.optimize(*scoring, st.design, st.pso, "MD", tmp_path / "train.h5",
                    paths["design.json"], paths["history.csv"], paths["cache.h5"], threads=1)
     design = read_design_json(paths["design.json"])
     hist = pd.read_csv(paths["history.csv"])
@@ -396,7 +396,7 @@ def test_optimize_and_smm_rules_with_a_fake_core(tmp_path: Path,
     assert design["objective"] == pytest.approx(hist["best_objective"].iloc[-1])
     assert design["evaluations"] <= 8 and paths["cache.h5"].exists()
     # A rerun answers every design from the persistent cache.
-    study.optimize(*scoring, st.space, st.pso, "MD", tmp_path / "train.h5",
+    study.optimize(*scoring, st.design, st.pso, "MD", tmp_path / "train.h5",
                    paths["design.json"], paths["history.csv"], paths["cache.h5"], threads=1)
     rerun = read_design_json(paths["design.json"])
     assert rerun["new_evaluations"] == 0 and rerun["evaluations"] == design["evaluations"]
@@ -418,7 +418,7 @@ def test_baseline_rule(tmp_path: Path) -> None:
     cfg = load_config(ROOT / "config/test.yaml")
     st = StudySettings.from_config(cfg)
     study.tasks(st.tasks, st.environment.ridge, "train", tmp_path / "train.h5")
-    study.baseline(st.robot, st.environment, st.space, st.baseline, st.task_metric,
+    study.baseline(st.robot, st.environment, st.design, st.baseline, st.task_metric,
                    tmp_path / "train.h5", tmp_path / "B.json")
     design = read_design_json(tmp_path / "B.json")
     budget = cfg["baseline"]["restarts"] * cfg["baseline"]["max_evals_per_restart"]

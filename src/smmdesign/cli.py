@@ -16,15 +16,17 @@ import numpy as np
 
 from smmdesign.errors import SmmDesignError
 
+DESIGN_HELP = "the design's fields in the config's order, e.g. x,y,z,pitch_deg,camber_deg"
 
-def _parse_design(text: str) -> np.ndarray:
+
+def _parse_design(text: str, fields: tuple[str, ...]) -> np.ndarray:
     try:
         values = [float(v) for v in text.split(",")]
     except ValueError:
         values = []
-    if len(values) != 5 or not np.all(np.isfinite(values)):
-        raise SmmDesignError(f"--design must be 5 comma-separated numbers x,y,z,pitch_deg,"
-                             f"camber_deg (metres, degrees), got {text!r}")
+    if len(values) != len(fields) or not np.all(np.isfinite(values)):
+        raise SmmDesignError(f"--design must be {len(fields)} comma-separated numbers "
+                             f"{','.join(fields)} (metres, degrees), got {text!r}")
     return np.array(values)
 
 
@@ -34,9 +36,10 @@ def _evaluate(args: argparse.Namespace) -> int:
     from smmdesign.study.common import read_targets
     from smmdesign.study.settings import StudySettings
 
-    rho = _parse_design(args.design)
     config = load_config(args.config)
     st = StudySettings.from_config(config)
+    param = st.design.parameterization
+    rho = _parse_design(args.design, param.fields)
     space = st.space
     if not bool(space.contains(rho)):
         warnings.warn(f"design {rho.tolist()} lies outside the configured search space "
@@ -44,7 +47,7 @@ def _evaluate(args: argparse.Namespace) -> int:
                       stacklevel=1)
     P, C = read_targets(args.taskset)
     ev = evaluate_design(st.robot.load(), rho, P, C, st.environment, st.smm,
-                         metric=st.task_metric, tools=st.robot.tools)
+                         metric=st.task_metric, tools=st.robot.tools, parameterization=param)
     out = {"success_rate": ev.success_rate, "md": ev.md, "m": ev.m, "n_targets": ev.n_targets,
            "shoulders_feasible": ev.shoulders_feasible}
     if args.json:
@@ -73,13 +76,14 @@ def _evaluated(args: argparse.Namespace) -> Iterator[tuple[Any, Path, Path, Path
     from smmdesign.study import evaluate
     from smmdesign.study.settings import StudySettings
 
-    rho = _parse_design(args.design)
     st = StudySettings.from_config(load_config(args.config))
+    rho = _parse_design(args.design, st.design.parameterization.fields)
     stem = Path(args.taskset).stem
     name = stem if re.fullmatch(r"train|heldout_\d+", stem) else "train"
     with tempfile.TemporaryDirectory() as tmp:
         design, smm, summary = (Path(tmp) / n for n in ("design.json", "smm.h5", "summary.json"))
-        write_design_json(design, "cli", rho, 0.0, 0, 0.0, note=f"smmdesign {args.command}")
+        write_design_json(design, "cli", rho, 0.0, 0, 0.0, st.design.parameterization,
+                          note=f"smmdesign {args.command}")
         evaluate(st.robot, st.environment, st.smm, st.task_metric, "cli", name, design,
                  args.taskset, smm, summary)
         yield st, design, smm, summary
@@ -109,7 +113,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="smmdesign", description=__doc__)
     sub = p.add_subparsers(dest="command", required=True)
     e = sub.add_parser("evaluate", help="score a design on a task set (success rate, MD, M)")
-    e.add_argument("--design", required=True, help="x,y,z,pitch_deg,camber_deg")
+    e.add_argument("--design", required=True, help=DESIGN_HELP)
     e.add_argument("--taskset", required=True, help="task-set HDF5 file")
     e.add_argument("--config", default=None, help="config YAML (default: the paper's)")
     e.add_argument("--json", action="store_true", help="print JSON")
@@ -118,13 +122,13 @@ def build_parser() -> argparse.ArgumentParser:
     i.add_argument("file")
     i.set_defaults(func=_inspect)
     r = sub.add_parser("render", help="PNG of a design reaching its best pepper pair")
-    r.add_argument("--design", required=True, help="x,y,z,pitch_deg,camber_deg")
+    r.add_argument("--design", required=True, help=DESIGN_HELP)
     r.add_argument("--taskset", required=True, help="task-set HDF5 file")
     r.add_argument("--output", required=True, help="PNG path")
     r.add_argument("--config", default=None, help="config YAML (default: the paper's)")
     r.set_defaults(func=_render)
     v = sub.add_parser("view", help="offline 3-D viewer (one HTML file) of a design's SMMs")
-    v.add_argument("--design", required=True, help="x,y,z,pitch_deg,camber_deg")
+    v.add_argument("--design", required=True, help=DESIGN_HELP)
     v.add_argument("--taskset", required=True, help="task-set HDF5 file")
     v.add_argument("--output", required=True, help="HTML path")
     v.add_argument("--config", default=None, help="config YAML (default: the paper's)")

@@ -21,7 +21,7 @@ import jsonschema
 import yaml
 from jsonschema import Draft202012Validator, validators
 
-from smmdesign.design.space import DIVIDE_RTOL
+from smmdesign.design.settings import DesignSettings
 from smmdesign.errors import ConfigError
 
 DESIGN_KEYS = ("x", "y", "z", "pitch_deg", "camber_deg")  # order of rho
@@ -106,19 +106,10 @@ def _schema_errors(cfg: dict[str, Any], schema: dict[str, Any]) -> list[str]:
 def _semantic_errors(cfg: dict[str, Any]) -> list[str]:
     """Checks a JSON schema cannot express: grid ranges, files, cross-field limits."""
     out: list[str] = []
-    space = cfg["design"]["space"]
-    for key in DESIGN_KEYS:
-        axis = space[key]
-        lo, hi, step = float(axis["min"]), float(axis["max"]), float(axis["step"])
-        if not lo < hi:
-            out.append(f"config field 'design.space.{key}': min {lo} >= max {hi}; "
-                       "expected min < max")
-            continue
-        n = (hi - lo) / step
-        if abs(n - round(n)) > DIVIDE_RTOL * max(1.0, n):  # as SearchSpace checks it
-            out.append(f"config field 'design.space.{key}.step': {step} does not divide the "
-                       f"range [{lo}, {hi}] (width {hi - lo:g}); expected a step with "
-                       "(max - min) / step an integer")
+    try:
+        DesignSettings.from_config(cfg["design"])
+    except ConfigError as exc:
+        out.append(str(exc))
     for key, vec in (("robot.tool_offset", cfg["robot"]["tool_offset"]),
                      ("environment.ridge.center", cfg["environment"]["ridge"]["center"])):
         if not all(math.isfinite(float(v)) for v in vec):

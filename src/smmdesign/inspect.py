@@ -26,9 +26,7 @@ def _attrs(attrs: Any) -> list[str]:
 
 def _smm_cache(f: h5py.File) -> list[str]:
     lines = []
-    for arm in ("arm0", "arm1"):
-        if arm not in f:
-            continue
+    for arm in sorted(k for k in f if k.startswith("arm")):
         g = f[arm]
         stage = g["stage"][()]
         counts = np.bincount(stage, minlength=4)

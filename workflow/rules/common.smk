@@ -12,6 +12,14 @@ from smmdesign.study import rule_module
 # naming the field, the value and what is allowed.
 validate_config(config, schema=Path(workflow.basedir) / "workflow/schemas/config.schema.yaml")
 
+RESULTS = config["results"]
+
+
+def res(path):
+    """A path under the results folder (config `results`)."""
+    return f"{RESULTS}/{path}"
+
+
 TASKSETS = ["train"] + [f"heldout_{k:02d}" for k in range(config["tasks"]["n_heldout"])]
 PSO_METRICS = list(config["optimizer"]["metrics"])
 STUDY = config["study"]
@@ -25,6 +33,8 @@ METHODS = PSO_METRICS + ["E"] + BASELINES
 FIDELITY = config["fidelity"]
 VARIANTS = [v["name"] for v in FIDELITY["variants"]]
 PAPER_DESIGNS = [d["name"] for d in FIDELITY["paper_designs"]]
+FIDELITY_OUTPUTS = ([res("fidelity/paper_designs.csv"), res("fidelity/summary.md"),
+                     res("figures/fidelity.png")] if FIDELITY["enabled"] else [])
 
 
 def one_of(names):
@@ -44,9 +54,9 @@ def study_section(name):
 
 
 # The study's design caches: the main PSO runs' caches when the study's model is theirs.
-STUDY_CACHE = ("results/optimize/{metric}_cache.h5"
+STUDY_CACHE = (res("optimize/{metric}_cache.h5")
                if all(study_section(k) == section(k) for k in ("robot", "environment", "metric"))
-               else "results/optimization/{metric}_cache.h5")
+               else res("optimization/{metric}_cache.h5"))
 
 
 def code(name):
@@ -90,47 +100,45 @@ def fidelity_design(wildcards):
 
 def optimize_taskset(wildcards):
     """The task set a PSO run scores on: the expected-performance sample for MD-E, M-E."""
-    return "results/tasks/expected.h5" if wildcards.metric.endswith("-E") else (
-        "results/tasks/train.h5")
+    return res("tasks/expected.h5") if wildcards.metric.endswith("-E") else (
+        res("tasks/train.h5"))
 
 
 def study_runs(suffix):
     """Every PSO run of the optimizer study: results/optimization/runs/{metric}/{budget}/..."""
-    return expand(f"results/optimization/runs/{{metric}}/{{budget}}/seed{{seed}}{suffix}",
+    return expand(res(f"optimization/runs/{{metric}}/{{budget}}/seed{{seed}}{suffix}"),
                   metric=STUDY_METRICS, budget=BUDGETS, seed=SEEDS)
 
 
 def baseline_inputs(wildcards):
     """The training set, plus the PSO design whose time B-t (and a null seconds budget) gets."""
-    inputs = {"taskset": "results/tasks/train.h5"}
+    inputs = {"taskset": res("tasks/train.h5")}
     budget = config["baseline"]["budget"]
     if wildcards.method == "B-t" or (budget["kind"] == "seconds" and budget["value"] is None):
-        inputs["pso"] = f"results/designs/{PSO_METRICS[0]}.json"
+        inputs["pso"] = res(f"designs/{PSO_METRICS[0]}.json")
     return inputs
 
 
 def final_outputs():
     """Every file of the study: table, metrics, figures and one picture per design."""
     return [
-        "results/evaluation/metrics.csv",
-        "results/evaluation/table.md",
-        "results/figures/success_rate.png",
-        "results/figures/manipulability_density.png",
-        "results/figures/md_vs_sr.png",
-        "results/figures/arm_arm.png",
-        "results/figures/convergence.png",
-        *expand("results/figures/designs/{method}.png", method=METHODS),
-        "results/figures/designs.png",
-        *expand("results/figures/smm/{method}.png", method=METHODS),
-        *expand("results/viewer/{method}.html", method=METHODS),
-        "results/fidelity/paper_designs.csv",
-        "results/fidelity/summary.md",
-        "results/figures/fidelity.png",
-        "results/optimization/runs.csv",
-        "results/figures/anytime.png",
-        "results/optimization/pareto.csv",
-        "results/figures/pareto.png",
-        "results/landscape/landscape.h5",
-        "results/landscape/summary.md",
-        "results/figures/landscape.png",
+        res("evaluation/metrics.csv"),
+        res("evaluation/table.md"),
+        res("figures/success_rate.png"),
+        res("figures/manipulability_density.png"),
+        res("figures/md_vs_sr.png"),
+        res("figures/arm_arm.png"),
+        res("figures/convergence.png"),
+        *expand(res("figures/designs/{method}.png"), method=METHODS),
+        res("figures/designs.png"),
+        *expand(res("figures/smm/{method}.png"), method=METHODS),
+        *expand(res("viewer/{method}.html"), method=METHODS),
+        *FIDELITY_OUTPUTS,
+        res("optimization/runs.csv"),
+        res("figures/anytime.png"),
+        res("optimization/pareto.csv"),
+        res("figures/pareto.png"),
+        res("landscape/landscape.h5"),
+        res("landscape/summary.md"),
+        res("figures/landscape.png"),
     ]

@@ -3,11 +3,11 @@
 
 rule smm:
     input:
-        design="results/designs/{method}.json",
-        taskset="results/tasks/{taskset}.h5",
+        design=res("designs/{method}.json"),
+        taskset=res("tasks/{taskset}.h5"),
     output:
-        smm="results/smm/{method}/{taskset}.h5",
-        summary="results/evaluation/{method}/{taskset}.json",
+        smm=res("smm/{method}/{taskset}.h5"),
+        summary=res("evaluation/{method}/{taskset}.json"),
     params:
         robot=section("robot"),
         environment=section("environment"),
@@ -26,17 +26,17 @@ rule smm:
 
 rule metrics:
     input:
-        designs=expand("results/designs/{method}.json", method=METHODS),
+        designs=expand(res("designs/{method}.json"), method=METHODS),
         summaries=expand(
-            "results/evaluation/{method}/{taskset}.json", method=METHODS, taskset=TASKSETS
+            res("evaluation/{method}/{taskset}.json"), method=METHODS, taskset=TASKSETS
         ),
     output:
         csv=report(
-            "results/evaluation/metrics.csv",
+            res("evaluation/metrics.csv"),
             caption="../report/metrics.rst",
             category="Evaluation",
         ),
-        table="results/evaluation/table.md",
+        table=res("evaluation/table.md"),
     params:
         code=code("metrics"),
     log:

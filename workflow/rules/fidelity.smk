@@ -3,7 +3,7 @@
 
 rule fidelity_job:
     output:
-        "results/fidelity/jobs/{variant}/{design}.csv",
+        res("fidelity/jobs/{variant}/{design}.csv"),
     params:
         robot=section("robot"),
         environment=section("environment"),
@@ -26,20 +26,20 @@ rule fidelity_job:
 rule fidelity:
     input:
         jobs=expand(
-            "results/fidelity/jobs/{variant}/{design}.csv",
+            res("fidelity/jobs/{variant}/{design}.csv"),
             variant=VARIANTS,
             design=PAPER_DESIGNS,
         ),
     output:
-        csv="results/fidelity/paper_designs.csv",
-        summary="results/fidelity/summary.md",
+        csv=res("fidelity/paper_designs.csv"),
+        summary=res("fidelity/summary.md"),
         figure=report(
-            "results/figures/fidelity.png",
+            res("figures/fidelity.png"),
             caption="../report/fidelity.rst",
             category="Fidelity",
         ),
     params:
-        fidelity=section("fidelity"),
+        fidelity=section("fidelity", exclude=("enabled",)),
         code=code("fidelity"),
     log:
         "logs/fidelity/fidelity.log",

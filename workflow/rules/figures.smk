@@ -3,25 +3,25 @@
 
 rule figures:
     input:
-        metrics="results/evaluation/metrics.csv",
+        metrics=res("evaluation/metrics.csv"),
     output:
         success_rate=report(
-            "results/figures/success_rate.png",
+            res("figures/success_rate.png"),
             caption="../report/success_rate.rst",
             category="Figures",
         ),
         manipulability_density=report(
-            "results/figures/manipulability_density.png",
+            res("figures/manipulability_density.png"),
             caption="../report/manipulability_density.rst",
             category="Figures",
         ),
         md_vs_sr=report(
-            "results/figures/md_vs_sr.png",
+            res("figures/md_vs_sr.png"),
             caption="../report/md_vs_sr.rst",
             category="Figures",
         ),
         arm_arm=report(
-            "results/figures/arm_arm.png",
+            res("figures/arm_arm.png"),
             caption="../report/arm_arm.rst",
             category="Figures",
         ),
@@ -37,13 +37,13 @@ rule figures:
 
 rule convergence:
     input:
-        histories=expand("results/optimize/{metric}_history.csv", metric=PSO_METRICS),
+        histories=expand(res("optimize/{metric}_history.csv"), metric=PSO_METRICS),
     params:
         metrics=PSO_METRICS,
         code=code("convergence"),
     output:
         report(
-            "results/figures/convergence.png",
+            res("figures/convergence.png"),
             caption="../report/convergence.rst",
             category="Figures",
         ),
@@ -57,12 +57,12 @@ rule convergence:
 
 rule render:
     input:
-        design="results/designs/{method}.json",
-        taskset="results/tasks/train.h5",
-        summary="results/evaluation/{method}/train.json",
+        design=res("designs/{method}.json"),
+        taskset=res("tasks/train.h5"),
+        summary=res("evaluation/{method}/train.json"),
     output:
         report(
-            "results/figures/designs/{method}.png",
+            res("figures/designs/{method}.png"),
             caption="../report/design.rst",
             category="Designs",
             subcategory="{method}",
@@ -82,12 +82,12 @@ rule render:
 
 rule designs_panel:
     input:
-        designs=expand("results/designs/{method}.json", method=METHODS),
-        summaries=expand("results/evaluation/{method}/train.json", method=METHODS),
-        images=expand("results/figures/designs/{method}.png", method=METHODS),
+        designs=expand(res("designs/{method}.json"), method=METHODS),
+        summaries=expand(res("evaluation/{method}/train.json"), method=METHODS),
+        images=expand(res("figures/designs/{method}.png"), method=METHODS),
     output:
         report(
-            "results/figures/designs.png",
+            res("figures/designs.png"),
             caption="../report/designs.rst",
             category="Designs",
         ),
@@ -103,17 +103,17 @@ rule designs_panel:
 
 rule smm_figure:
     input:
-        smm="results/smm/{method}/train.h5",
-        taskset="results/tasks/train.h5",
+        smm=res("smm/{method}/train.h5"),
+        taskset=res("tasks/train.h5"),
     output:
         figure=report(
-            "results/figures/smm/{method}.png",
+            res("figures/smm/{method}.png"),
             caption="../report/smm.rst",
             category="Self-motion manifolds",
             subcategory="{method}",
         ),
         ghosts=report(
-            "results/figures/smm/{method}_ghosts.png",
+            res("figures/smm/{method}_ghosts.png"),
             caption="../report/ghosts.rst",
             category="Self-motion manifolds",
             subcategory="{method}",
@@ -133,12 +133,12 @@ rule smm_figure:
 
 rule viewer:
     input:
-        design="results/designs/{method}.json",
-        smm="results/smm/{method}/train.h5",
-        taskset="results/tasks/train.h5",
+        design=res("designs/{method}.json"),
+        smm=res("smm/{method}/train.h5"),
+        taskset=res("tasks/train.h5"),
     output:
         report(
-            "results/viewer/{method}.html",
+            res("viewer/{method}.html"),
             caption="../report/viewer.rst",
             category="Viewer",
             subcategory="{method}",

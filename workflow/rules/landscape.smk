@@ -3,15 +3,15 @@
 
 rule landscape_shard:
     input:
-        taskset="results/tasks/train.h5",
+        taskset=res("tasks/train.h5"),
     output:
-        "results/landscape/shards/{shard}.h5",
+        res("landscape/shards/{shard}.h5"),
     params:
         robot=study_section("robot"),
         environment=study_section("environment"),
         smm=section("smm"),
         metric=study_section("metric"),
-        space=section("design.space"),
+        design=section("design", exclude=("expert",)),
         landscape=section("landscape"),
         code=code("landscape_shard"),
     log:
@@ -26,11 +26,11 @@ rule landscape_shard:
 
 rule landscape:
     input:
-        shards=expand("results/landscape/shards/{shard}.h5", shard=SHARDS),
+        shards=expand(res("landscape/shards/{shard}.h5"), shard=SHARDS),
     output:
-        "results/landscape/landscape.h5",
+        res("landscape/landscape.h5"),
     params:
-        space=section("design.space"),
+        design=section("design", exclude=("expert",)),
         code=code("landscape"),
     log:
         "logs/landscape/landscape.log",
@@ -42,16 +42,16 @@ rule landscape:
 
 rule landscape_figure:
     input:
-        landscape="results/landscape/landscape.h5",
-        designs=expand("results/designs/{method}.json", method=METHODS),
-        train="results/tasks/train.h5",
+        landscape=res("landscape/landscape.h5"),
+        designs=expand(res("designs/{method}.json"), method=METHODS),
+        train=res("tasks/train.h5"),
     output:
         figure=report(
-            "results/figures/landscape.png",
+            res("figures/landscape.png"),
             caption="../report/landscape.rst",
             category="Optimizer study",
         ),
-        summary="results/landscape/summary.md",
+        summary=res("landscape/summary.md"),
     params:
         robot=study_section("robot"),
         environment=study_section("environment"),

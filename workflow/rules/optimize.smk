@@ -5,19 +5,19 @@ rule optimize:
     input:
         taskset=optimize_taskset,
     output:
-        design="results/designs/{metric}.json",
-        history="results/optimize/{metric}_history.csv",
+        design=res("designs/{metric}.json"),
+        history=res("optimize/{metric}_history.csv"),
     params:
         robot=section("robot"),
         environment=section("environment"),
         smm=section("smm"),
         metric=section("metric"),
-        space=section("design.space"),
+        design=section("design", exclude=("expert",)),
         pso=section("optimizer.pso"),
         code=code("optimize"),
         # The persistent design cache is deliberately not an output: Snakemake deletes the
         # outputs of a failed or rerun job, and the cache must survive both.
-        cache="results/optimize/{metric}_cache.h5",
+        cache=res("optimize/{metric}_cache.h5"),
     log:
         "logs/optimize/{metric}.log",
     benchmark:
@@ -31,15 +31,15 @@ rule optimize:
 
 rule expert:
     input:
-        taskset="results/tasks/train.h5",
+        taskset=res("tasks/train.h5"),
     output:
-        "results/designs/E.json",
+        res("designs/E.json"),
     params:
         robot=section("robot"),
         environment=section("environment"),
         smm=section("smm"),
         metric=section("metric"),
-        expert=section("design.expert"),
+        design=section("design", exclude=("space",)),
         code=code("expert"),
     log:
         "logs/designs/E.log",
@@ -53,12 +53,12 @@ rule baseline:
     input:
         unpack(baseline_inputs),
     output:
-        "results/designs/{method}.json",
+        res("designs/{method}.json"),
     params:
         robot=section("robot"),
         environment=section("environment"),
         metric=section("metric", exclude=("arm_arm",)),  # the controller: pepper_arm only
-        space=section("design.space"),
+        design=section("design", exclude=("expert",)),
         baseline=section("baseline", exclude=("equal_time",)),
         code=code("baseline"),
     wildcard_constraints:

@@ -6,14 +6,14 @@ rule pso_run:
     input:
         taskset=optimize_taskset,
     output:
-        design="results/optimization/runs/{metric}/{budget}/seed{seed}.json",
-        history="results/optimization/runs/{metric}/{budget}/seed{seed}_history.csv",
+        design=res("optimization/runs/{metric}/{budget}/seed{seed}.json"),
+        history=res("optimization/runs/{metric}/{budget}/seed{seed}_history.csv"),
     params:
         robot=study_section("robot"),
         environment=study_section("environment"),
         smm=section("smm"),
         metric=study_section("metric"),
-        space=section("design.space"),
+        design=section("design", exclude=("expert",)),
         # swarm size, iterations and seed come from the wildcards
         pso=section("optimizer.pso", exclude=("n_particles", "iterations", "seed")),
         code=code("pso_run"),
@@ -34,10 +34,10 @@ rule pso_run:
 rule runs:
     input:
         designs=study_runs(".json"),
-        train="results/tasks/train.h5",
-        heldout=expand("results/tasks/{taskset}.h5", taskset=TASKSETS[1:]),
+        train=res("tasks/train.h5"),
+        heldout=expand(res("tasks/{taskset}.h5"), taskset=TASKSETS[1:]),
     output:
-        "results/optimization/runs.csv",
+        res("optimization/runs.csv"),
     params:
         robot=study_section("robot"),
         environment=study_section("environment"),
@@ -58,7 +58,7 @@ rule anytime:
         designs=study_runs(".json"),
     output:
         report(
-            "results/figures/anytime.png",
+            res("figures/anytime.png"),
             caption="../report/anytime.rst",
             category="Optimizer study",
         ),
@@ -76,13 +76,13 @@ rule pareto:
     input:
         # the PSO jobs whose caches are read (the caches themselves are not outputs)
         runs=study_runs(".json"),
-        landscape="results/landscape/landscape.h5",
-        train="results/tasks/train.h5",
-        designs=expand("results/designs/{method}.json", method=METHODS),
+        landscape=res("landscape/landscape.h5"),
+        train=res("tasks/train.h5"),
+        designs=expand(res("designs/{method}.json"), method=METHODS),
     output:
-        csv="results/optimization/pareto.csv",
+        csv=res("optimization/pareto.csv"),
         figure=report(
-            "results/figures/pareto.png",
+            res("figures/pareto.png"),
             caption="../report/pareto.rst",
             category="Optimizer study",
         ),

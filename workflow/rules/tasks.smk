@@ -3,7 +3,7 @@
 
 rule tasks:
     output:
-        "results/tasks/{taskset}.h5",
+        res("tasks/{taskset}.h5"),
     params:
         # n_heldout says how many sets there are, not how one is drawn
         tasks=section("tasks", exclude=("n_heldout",)),
@@ -19,7 +19,7 @@ rule tasks:
 
 rule expected_tasks:
     output:
-        "results/tasks/expected.h5",
+        res("tasks/expected.h5"),
     params:
         tasks=section("tasks", exclude=("n_heldout",)),
         ridge=section("environment.ridge"),

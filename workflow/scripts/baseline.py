@@ -1,7 +1,7 @@
 # Rule script: unpack the `snakemake` object and call smmdesign.study; stderr goes to the log.
 # Everything sits under the __main__ guard: restart workers are spawned processes that
 # re-import this file (as __mp_main__), where the injected `snakemake` object does not exist.
-from smmdesign.design import SearchSpace
+from smmdesign.design import DesignSettings
 from smmdesign.environment import Environment
 from smmdesign.metric import MetricSettings
 from smmdesign.optimize.baseline_settings import BaselineSettings
@@ -14,7 +14,7 @@ if __name__ == "__main__":
     p = smk.params
     with logged(smk.log[0]):
         baseline(RobotSettings.from_config(p.robot), Environment.from_config(p.environment),
-                 SearchSpace.from_config(p.space), BaselineSettings.from_config(p.baseline),
+                 DesignSettings.from_config(p.design), BaselineSettings.from_config(p.baseline),
                  MetricSettings.from_config(p.metric), smk.input.taskset, smk.output[0],
                  threads=smk.threads, method=smk.wildcards.method,
                  pso_design=smk.input.get("pso"))

@@ -1,5 +1,5 @@
 # Rule script: unpack the `snakemake` object and call smmdesign.study; stderr goes to the log.
-from smmdesign.design import rho_from_dict
+from smmdesign.design import DesignSettings
 from smmdesign.environment import Environment
 from smmdesign.metric import MetricSettings, SmmSettings
 from smmdesign.robot.settings import RobotSettings
@@ -12,4 +12,4 @@ p = smk.params
 with logged(smk.log[0]):
     expert(RobotSettings.from_config(p.robot), Environment.from_config(p.environment),
            SmmSettings.from_config(p.smm), MetricSettings.from_config(p.metric),
-           rho_from_dict(p.expert), smk.input.taskset, smk.output[0])
+           DesignSettings.from_config(p.design), smk.input.taskset, smk.output[0])

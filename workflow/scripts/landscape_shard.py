@@ -1,5 +1,5 @@
 # Rule script: unpack the `snakemake` object and call smmdesign.study; stderr goes to the log.
-from smmdesign.design import SearchSpace
+from smmdesign.design import DesignSettings
 from smmdesign.environment import Environment
 from smmdesign.metric import MetricSettings, SmmSettings
 from smmdesign.optimize.landscape import LandscapeSettings
@@ -13,5 +13,5 @@ p = smk.params
 with logged(smk.log[0]):
     landscape_shard(RobotSettings.from_config(p.robot), Environment.from_config(p.environment),
                     SmmSettings.from_config(p.smm), MetricSettings.from_config(p.metric),
-                    SearchSpace.from_config(p.space), LandscapeSettings.from_config(p.landscape),
+                    DesignSettings.from_config(p.design), LandscapeSettings.from_config(p.landscape),
                     int(smk.wildcards.shard), smk.input.taskset, smk.output[0])

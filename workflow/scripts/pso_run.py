@@ -1,7 +1,7 @@
 # Rule script: unpack the `snakemake` object and call smmdesign.study; stderr goes to the log.
 # Everything sits under the __main__ guard: PSO workers are spawned processes that re-import
 # this file (as __mp_main__), where the injected `snakemake` object does not exist.
-from smmdesign.design import SearchSpace
+from smmdesign.design import DesignSettings
 from smmdesign.environment import Environment
 from smmdesign.metric import MetricSettings, SmmSettings
 from smmdesign.optimize.pso import PsoSettings
@@ -16,7 +16,7 @@ if __name__ == "__main__":
     with logged(smk.log[0]):
         optimize(RobotSettings.from_config(p.robot), Environment.from_config(p.environment),
                  SmmSettings.from_config(p.smm), MetricSettings.from_config(p.metric),
-                 SearchSpace.from_config(p.space),
+                 DesignSettings.from_config(p.design),
                  PsoSettings.from_config({**p.pso, "n_particles": n_particles,
                                           "iterations": iterations, "seed": int(w.seed)}),
                  metric=w.metric, taskset=smk.input.taskset, design=smk.output.design,

@@ -1,7 +1,9 @@
 """Design files `results/designs/{method}.json` (DESIGN.md §2): write atomically, read validated.
 
-Keys: `method`, `rho` = {x, y, z [m], pitch_deg, camber_deg [deg]}, `objective`, `evaluations`,
-`seconds`, plus `schema_version`, `package_version` and any extra keys the writer adds.
+Keys: `method`, `rho` = {field: value} over the fields of the design's parameterization (the
+paper's: x, y, z [m], pitch_deg, camber_deg [deg]), `parameterization` (its name; files without
+it are the paper's dual-arm mount), `objective`, `evaluations`, `seconds`, plus `schema_version`,
+`package_version` and any extra keys the writer adds.
 """
 
 from __future__ import annotations
@@ -14,7 +16,8 @@ from typing import Any
 import numpy as np
 
 import smmdesign
-from smmdesign.design.parameterization import rho_from_dict, rho_to_dict
+from smmdesign.design.parameterization import DualArmMount, Parameterization
+from smmdesign.design.settings import make_parameterization
 from smmdesign.errors import ArtifactError, ConfigError
 from smmdesign.io import SCHEMA_VERSION, write_json
 
@@ -35,24 +38,29 @@ def _plain(value: Any) -> Any:
 
 
 def write_design_json(path: str | Path, method: str, rho: np.ndarray, objective: float,
-                      evaluations: int, seconds: float, **extra: Any) -> None:
+                      evaluations: int, seconds: float,
+                      parameterization: Parameterization | None = None, **extra: Any) -> None:
     """Write one design file atomically.
 
     Args:
         path: Output path, e.g. results/designs/MD.json.
         method: Method name (MD, M, E, B).
-        rho: Design (5,): x, y, z [m], pitch, camber [deg].
+        rho: Design (n_fields,) of `parameterization` (the paper's x, y, z [m], pitch, camber
+            [deg] by default).
         objective: Objective value of the design (the metric the method maximised).
         evaluations: Number of objective evaluations the method spent.
         seconds: Wall time the method spent [s].
+        parameterization: What rho means; the paper's dual-arm mount when None.
         **extra: Further JSON-serializable keys (e.g. success_rate, metric, history).
     """
+    param = parameterization if parameterization is not None else DualArmMount()
     clash = [k for k in extra if k in REQUIRED_KEYS]
     if clash:
         raise ConfigError(f"extra keys {clash} clash with the required design-file keys")
     data: dict[str, Any] = {
         "method": str(method),
-        "rho": rho_to_dict(np.asarray(rho, dtype=float)),
+        "rho": param.to_dict(np.asarray(rho, dtype=float)),
+        "parameterization": param.name,
         "objective": float(objective),
         "evaluations": int(evaluations),
         "seconds": float(seconds),
@@ -67,8 +75,8 @@ def read_design_json(path: str | Path) -> dict[str, Any]:
     """Read and validate a design file.
 
     Returns:
-        The file's dictionary with `rho` replaced by the design array (5,) and the original
-        mapping kept under `rho_dict`.
+        The file's dictionary with `rho` replaced by the design array (n_fields,), the original
+        mapping kept under `rho_dict`, and `parameterization` replaced by the Parameterization.
 
     Raises:
         ArtifactError: The file is missing, not JSON, of another schema or lacks a key.
@@ -91,7 +99,8 @@ def read_design_json(path: str | Path) -> dict[str, Any]:
         raise ArtifactError(f"design file {str(path)!r} has schema_version {version}, "
                             f"this package reads {SCHEMA_VERSION}")
     try:
-        rho = rho_from_dict(data["rho"])
+        param = make_parameterization(data.get("parameterization", DualArmMount.name))
+        rho = param.from_dict(data["rho"])
     except ConfigError as exc:
         raise ArtifactError(f"design file {str(path)!r}: {exc}") from exc
     for key, kind in (("objective", float), ("seconds", float), ("evaluations", int)):
@@ -105,4 +114,5 @@ def read_design_json(path: str | Path) -> dict[str, Any]:
         raise ArtifactError(f"design file {str(path)!r}: method must be a non-empty string")
     data["rho_dict"] = data["rho"]
     data["rho"] = rho
+    data["parameterization"] = param
     return data

@@ -4,7 +4,8 @@ Each arm's immobile part is what does not move whatever the joint angles: the ba
 (link 0) plus one q1-invariant capsule along the joint-1 axis from the base origin to the shoulder
 point S (the origin of links 1 and 2, where axes 1, 2, 3 meet), as thick as link 1's thickest
 capsule. A design whose immobile parts touch the ridge, the ground or each other has tau = 0
-(paper Sec. III).
+(paper Sec. III). Any parameterization: every arm's immobile part is checked against the
+environment, and every two arms' against each other.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from smmdesign.design.parameterization import as_rho, base_poses
+from smmdesign.design.parameterization import DualArmMount, Parameterization
 from smmdesign.smm.geometry import segment_distance
 
 if TYPE_CHECKING:
@@ -46,17 +47,31 @@ def _to_world(pose: np.ndarray, points: np.ndarray) -> np.ndarray:
     return np.einsum("...ij,kj->...ki", pose[..., :3, :3], points) + pose[..., None, :3, 3]
 
 
-def immobile_capsules_in_world(robot: Robot, rho: np.ndarray) -> dict[str, np.ndarray]:
-    """Both arms' immobile capsules in the world for designs rho (..., 5).
+def immobile_capsules_in_world(robot: Robot, rho: np.ndarray,
+                               parameterization: Parameterization | None = None
+                               ) -> dict[str, np.ndarray]:
+    """Every arm's immobile capsules in the world for designs rho (..., n_fields).
+
+    Args:
+        robot: The arm model (every arm is the same robot).
+        rho: Designs of `parameterization` (the paper's dual-arm mount by default).
+        parameterization: Where the bases go.
 
     Returns:
-        {"a0", "b0", "a1", "b1"}: segment ends (..., K, 3) [m] of arm 0 and arm 1, and
-        "radius" (K,) [m].
+        {"a", "b"}: segment ends (..., n_arms, K, 3) [m], and "radius" (K,) [m].
     """
+    param = parameterization if parameterization is not None else DualArmMount()
     a, b, radius = immobile_capsules(robot)
-    b0_in_world, b1_in_world = base_poses(rho)
-    return {"a0": _to_world(b0_in_world, a), "b0": _to_world(b0_in_world, b),
-            "a1": _to_world(b1_in_world, a), "b1": _to_world(b1_in_world, b), "radius": radius}
+    bases = param.base_poses(rho)  # (..., n_arms, 4, 4)
+    return {"a": _to_world(bases, a), "b": _to_world(bases, b), "radius": radius}
+
+
+def _flat(caps: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """All arms' capsules as one list: (..., n_arms * K, 3) ends and (n_arms * K,) radii."""
+    a, b = caps["a"], caps["b"]
+    n_arms = a.shape[-3]
+    shape = a.shape[:-3] + (n_arms * a.shape[-2], 3)
+    return a.reshape(shape), b.reshape(shape), np.tile(caps["radius"], n_arms)
 
 
 def _ground_obstacle() -> Any:
@@ -65,26 +80,28 @@ def _ground_obstacle() -> Any:
     return ground()
 
 
-def shoulder_clearances(robot: Robot, rho: np.ndarray, environment: Any) -> dict[str, np.ndarray]:
-    """Smallest signed clearances [m] of the two arms' immobile parts.
+def shoulder_clearances(robot: Robot, rho: np.ndarray, environment: Any,
+                        parameterization: Parameterization | None = None
+                        ) -> dict[str, np.ndarray]:
+    """Smallest signed clearances [m] of the arms' immobile parts.
 
     Args:
-        robot: The arm model (both arms are the same robot).
-        rho: Designs (..., 5).
+        robot: The arm model (every arm is the same robot).
+        rho: Designs (..., n_fields) of `parameterization` (the paper's dual-arm mount by default).
         environment: A `smmdesign.environment.Environment` (uses `ridge`, `ground` and the
             extra `obstacles`).
+        parameterization: Where the bases go.
 
     Returns:
         {"ridge", "ground", "obstacles", "arms"}: each (...) [m], > 0 when apart; "ground" is
-        +inf without a ground, "obstacles" +inf without extra obstacles; "arms" is the clearance
-        between arm 0's and arm 1's immobile parts.
+        +inf without a ground, "obstacles" +inf without extra obstacles; "arms" is the smallest
+        clearance between two arms' immobile parts (+inf with one arm).
     """
-    rho = as_rho(rho)
-    caps = immobile_capsules_in_world(robot, rho)
+    param = parameterization if parameterization is not None else DualArmMount()
+    rho = param.as_rho(rho)
+    caps = immobile_capsules_in_world(robot, rho, param)
     radius = caps["radius"]
-    a = np.concatenate([caps["a0"], caps["a1"]], axis=-2)  # (..., 2K, 3)
-    b = np.concatenate([caps["b0"], caps["b1"]], axis=-2)
-    r2 = np.concatenate([radius, radius])
+    a, b, r2 = _flat(caps)  # (..., n_arms K, 3)
     none = np.full(rho.shape[:-1], np.inf)
 
     def clearance(obstacles: tuple[Any, ...]) -> np.ndarray:
@@ -97,42 +114,47 @@ def shoulder_clearances(robot: Robot, rho: np.ndarray, environment: Any) -> dict
     out = {"ridge": clearance((environment.ridge,) if canopy else ()),
            "ground": clearance((_ground_obstacle(),) if environment.ground else ()),
            "obstacles": clearance(tuple(getattr(environment, "obstacles", ())))}
-    # Arm 0 capsule i against arm 1 capsule j: (..., K, K).
-    dist = segment_distance(caps["a0"][..., :, None, :], caps["b0"][..., :, None, :],
-                            caps["a1"][..., None, :, :], caps["b1"][..., None, :, :])
-    out["arms"] = (dist - radius[:, None] - radius[None, :]).min(axis=(-2, -1))
+    arms = none
+    for k in range(param.n_arms):
+        for m in range(k + 1, param.n_arms):
+            # Arm k capsule i against arm m capsule j: (..., K, K).
+            dist = segment_distance(caps["a"][..., k, :, None, :], caps["b"][..., k, :, None, :],
+                                    caps["a"][..., m, None, :, :], caps["b"][..., m, None, :, :])
+            arms = np.minimum(arms, (dist - radius[:, None] - radius[None, :]).min(axis=(-2, -1)))
+    out["arms"] = arms
     return out
 
 
-def _outside_ridge_box(robot: Robot, rho: np.ndarray, ridge: Any) -> np.ndarray:
+def _outside_ridge_box(robot: Robot, rho: np.ndarray, ridge: Any,
+                       param: Parameterization) -> np.ndarray:
     """True where every immobile capsule is separated from the ridge's bounding box along one
     of its local axes: then it cannot touch the ridge (a cheap, exact-verdict shortcut)."""
-    caps = immobile_capsules_in_world(robot, rho)
-    a = ridge.to_local(np.concatenate([caps["a0"], caps["a1"]], axis=-2))
-    b = ridge.to_local(np.concatenate([caps["b0"], caps["b1"]], axis=-2))
-    r = np.concatenate([caps["radius"], caps["radius"]])[..., None]
+    a, b, r = _flat(immobile_capsules_in_world(robot, rho, param))
+    a, b, r = ridge.to_local(a), ridge.to_local(b), r[..., None]
     low = np.array([-0.5 * ridge.width, -0.5 * ridge.length, 0.0])
     high = np.array([0.5 * ridge.width, 0.5 * ridge.length, ridge.height])
     apart = (np.maximum(a, b) + r < low) | (np.minimum(a, b) - r > high)
     return np.all(apart.any(axis=-1), axis=-1)
 
 
-def shoulder_feasible(robot: Robot, rho: np.ndarray, environment: Any) -> bool | np.ndarray:
-    """True where every immobile-part clearance is > 0: a bool for one design (5,), else (...).
+def shoulder_feasible(robot: Robot, rho: np.ndarray, environment: Any,
+                      parameterization: Parameterization | None = None) -> bool | np.ndarray:
+    """True where every immobile-part clearance is > 0: a bool for one design, else (...).
 
     Same verdict as shoulder_clearances; designs whose shoulders are clearly away from the
     ridge skip its exact (iterative) distance.
     """
     from smmdesign.environment import Ridge
 
-    rho = as_rho(rho)
+    param = parameterization if parameterization is not None else DualArmMount()
+    rho = param.as_rho(rho)
     if getattr(environment, "canopy_collision", "shoulders") == "none":
-        clear = shoulder_clearances(robot, rho, environment)
+        clear = shoulder_clearances(robot, rho, environment, param)
     elif (np.ndim(rho) == 1 and isinstance(environment.ridge, Ridge)
-            and bool(_outside_ridge_box(robot, rho, environment.ridge))):
-        clear = shoulder_clearances(robot, rho, _WithoutRidge(environment))
+            and bool(_outside_ridge_box(robot, rho, environment.ridge, param))):
+        clear = shoulder_clearances(robot, rho, _WithoutRidge(environment), param)
     else:
-        clear = shoulder_clearances(robot, rho, environment)
+        clear = shoulder_clearances(robot, rho, environment, param)
     ok = np.all(np.stack(list(clear.values())) > 0, axis=0)
     return bool(ok) if np.ndim(ok) == 0 else ok
 

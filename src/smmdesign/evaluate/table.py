@@ -51,7 +51,9 @@ def _num(value: float, fmt: str) -> str:
 
 
 def _rho_text(rho: Mapping[str, float]) -> str:
-    return "(" + ", ".join(f"{float(rho[k]):g}" for k in DESIGN_FIELDS) + ")"
+    """The design's values in its own field order (the paper's order for its fields)."""
+    keys = DESIGN_FIELDS if set(rho) == set(DESIGN_FIELDS) else tuple(rho)
+    return "(" + ", ".join(f"{float(rho[k]):g}" for k in keys) + ")"
 
 
 def paper_table(metrics: pd.DataFrame, designs: Mapping[str, Mapping[str, float]]) -> str:
@@ -59,7 +61,8 @@ def paper_table(metrics: pd.DataFrame, designs: Mapping[str, Mapping[str, float]
 
     Args:
         metrics: The metrics table (METRIC_COLUMNS).
-        designs: method -> rho mapping {x, y, z [m], pitch_deg, camber_deg [deg]}.
+        designs: method -> rho mapping {field: value} (the paper's: x, y, z [m], pitch_deg,
+            camber_deg [deg]).
 
     Returns:
         A Markdown table: method, rho*, (MD, SR) on the training set, (MD*, SR*) averaged over

@@ -45,6 +45,17 @@ class ArmAssignment:
         section.pop("arm_arm", None)  # MetricSettings' key (task_metric.py)
         return cls(**section)
 
-    def targets_per_arm(self, P: np.ndarray, C: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(targets of arm 0, targets of arm 1) for pepper frames P and cut frames C."""
-        return (P, C) if self.pepper_arm == 0 else (C, P)
+    def labels(self, targets: tuple[str, ...] = ("P", "C")) -> tuple[str, ...]:
+        """Which target ("P" or "C") each arm reaches, given a parameterization's `targets`:
+        as given for pepper_arm = 0, P and C exchanged for pepper_arm = 1."""
+        if self.pepper_arm == 0:
+            return tuple(targets)
+        if sorted(targets) != ["C", "P"]:
+            raise ConfigError(f"metric.pepper_arm = 1 exchanges the targets of two arms; the "
+                              f"parameterization's arms reach {list(targets)}: use 0")
+        return tuple("C" if t == "P" else "P" for t in targets)
+
+    def targets_per_arm(self, P: np.ndarray, C: np.ndarray,
+                        targets: tuple[str, ...] = ("P", "C")) -> tuple[np.ndarray, ...]:
+        """The target frames of each arm (arm order) for pepper frames P and cut frames C."""
+        return tuple(P if t == "P" else C for t in self.labels(targets))

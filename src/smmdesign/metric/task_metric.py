@@ -1,8 +1,10 @@
-"""Dual-arm task metric τ(ρ; T) and success rate (paper eq. 6, DESIGN.md §5).
+"""Task metric τ(ρ; T) and success rate (paper eq. 6, DESIGN.md §5), for any number of arms.
 
-By default arm 0 (base B0, +y) reaches P_i and arm 1 (B1, −y) reaches C_i; an ArmAssignment
-with pepper_arm = 1 swaps them. τ = Σ_i min(crit(U_P_i), crit(U_C_i)); success rate = fraction
-of pairs where both feasible sets are non-empty. With `metric.arm_arm` on (MetricSettings), a
+The parameterization says which target each arm reaches; in the paper's dual-arm mount arm 0
+(base B0, +y) reaches P_i and arm 1 (B1, −y) reaches C_i, and an ArmAssignment with
+pepper_arm = 1 swaps them. τ = Σ_i min over the arms k of crit(U_k,i) (the paper's
+min(crit(U_P_i), crit(U_C_i)) for two arms); success rate = fraction of pairs where every arm's
+feasible set is non-empty. With `metric.arm_arm` on (MetricSettings), a
 pair succeeds only when some pair of feasible configurations of the two arms has them apart,
 and the criteria are the paired ones, M_pair and MD_pair (smm/arm_arm.py); off reproduces the
 paper.
@@ -16,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from smmdesign.design.parameterization import Parameterization
 from smmdesign.environment import Environment
 from smmdesign.errors import ConfigError
 from smmdesign.metric.assignment import ArmAssignment
@@ -96,16 +99,17 @@ class DesignEvaluation:
     shoulders_feasible: bool
     pair_md: np.ndarray  # (N,)
     pair_m: np.ndarray  # (N,)
-    target_md: np.ndarray  # (N, 2) MD of arm 0's and arm 1's target (P, C unless swapped)
-    target_m: np.ndarray  # (N, 2)
-    reachable: np.ndarray  # (N, 2) bool
-    best_q: np.ndarray  # (N, 2, 7), NaN where unreachable
-    base_in_world: np.ndarray  # (2, 4, 4)
-    smm: tuple[SMM, SMM] | None = field(default=None, repr=False)
+    target_md: np.ndarray  # (N, n_arms) MD of each arm's target (P, C unless swapped)
+    target_m: np.ndarray  # (N, n_arms)
+    reachable: np.ndarray  # (N, n_arms) bool
+    best_q: np.ndarray  # (N, n_arms, 7), NaN where unreachable
+    base_in_world: np.ndarray  # (n_arms, 4, 4)
+    smm: tuple[SMM, ...] | None = field(default=None, repr=False)
     arm_arm: bool = False
     pair_feasible: np.ndarray | None = None  # (N,) bool; reachable.all(1) when arm_arm off
     compatible_fraction: np.ndarray | None = None  # (N,) weighted; NaN when arm_arm off
     paper_success_rate: float | None = None  # the paper's per-arm success rate
+    arm_targets: tuple[str, ...] = ("P", "C")  # the target each arm reaches
 
     def objective(self, metric: str) -> float:
         """τ/N for metric 'MD' or 'M'."""
@@ -118,13 +122,14 @@ def evaluate_design(robot: Robot, rho: np.ndarray, P: np.ndarray, C: np.ndarray,
                     environment: Environment, settings: SmmSettings | None = None,
                     record: bool = False, geometry: ArmGeometry | None = None,
                     assignment: ArmAssignment | None = None,
-                    metric: MetricSettings | None = None, tools: ToolSettings | None = None
-                    ) -> DesignEvaluation:
-    """Generate → Filter → Criterion for both arms of a design on target pairs.
+                    metric: MetricSettings | None = None, tools: ToolSettings | None = None,
+                    parameterization: Parameterization | None = None) -> DesignEvaluation:
+    """Generate → Filter → Criterion for every arm of a design on target pairs.
 
     Args:
-        robot: The arm model (both arms are the same).
-        rho: Design (x, y, z [m], pitch_deg, camber_deg), (5,).
+        robot: The arm model (every arm is the same).
+        rho: Design (n_fields,) of `parameterization` (the paper's x, y, z [m], pitch_deg,
+            camber_deg).
         P: Pepper frames in the world, (N, 4, 4), reached by arm `assignment.pepper_arm`.
         C: Peduncle frames in the world, (N, 4, 4), reached by the other arm.
         environment: Ground, ridge and obstacles.
@@ -136,33 +141,44 @@ def evaluate_design(robot: Robot, rho: np.ndarray, P: np.ndarray, C: np.ndarray,
             callers keep their numbers bit for bit.
         tools: The tools (geometry in the Filter, TCP) of the arm grasping P and of the arm
             cutting at C; None = `robot` as given (the paper's point tool at tool_offset).
+        parameterization: Where the bases go and which target each arm reaches; None = the
+            paper's dual-arm mount.
 
     Returns:
         The evaluation, per-arm arrays in arm order (column k = arm k at base k); a design
         whose shoulders collide scores 0 without computing any SMM.
-    """
-    from smmdesign.design import base_poses, shoulder_feasible
 
+    Raises:
+        ConfigError: arm–arm pairing asked for a parameterization with more than two arms.
+    """
+    from smmdesign.design import DualArmMount, shoulder_feasible
+
+    param = parameterization if parameterization is not None else DualArmMount()
     settings = settings if settings is not None else SmmSettings()
     if assignment is None:
         assignment = metric.assignment if metric is not None else ArmAssignment()
-    arm_arm = metric is not None and metric.arm_arm
-    tool0, tool1 = tools.per_arm(assignment.pepper_arm) if tools is not None else (None, None)
-    robots = (attach_tool(robot, tool0), attach_tool(robot, tool1))
-    rho = np.asarray(rho, dtype=float)
+    labels = assignment.labels(param.targets)
+    n_arms = len(labels)
+    arm_arm = metric is not None and metric.arm_arm and n_arms > 1  # one arm: nothing to pair
+    if arm_arm and n_arms != 2:
+        raise ConfigError(f"config field 'metric.arm_arm': pairs two arms, the "
+                          f"{param.name!r} parameterization has {n_arms}; set it to false")
+    arm_tools = tools.per_target(labels) if tools is not None else (None,) * n_arms
+    robots = tuple(attach_tool(robot, t) for t in arm_tools)
+    rho = param.as_rho(rho)
     P, C = np.asarray(P, dtype=float), np.asarray(C, dtype=float)
     n = P.shape[0]
-    b0, b1 = base_poses(rho)
-    bases = np.stack([b0, b1])
-    if not bool(shoulder_feasible(robot, rho, environment)):
+    bases = param.base_poses(rho)
+    if not bool(shoulder_feasible(robot, rho, environment, param)):
         z = np.zeros(n)
         return DesignEvaluation(0.0, 0.0, 0.0, 0.0, 0.0, n, False, z, z.copy(),
-                                np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2), bool),
-                                np.full((n, 2, 7), np.nan), bases, None, arm_arm,
-                                np.zeros(n, bool), np.zeros(n) if arm_arm else np.full(n, np.nan),
-                                0.0)
+                                np.zeros((n, n_arms)), np.zeros((n, n_arms)),
+                                np.zeros((n, n_arms), bool), np.full((n, n_arms, 7), np.nan),
+                                bases, None, arm_arm, np.zeros(n, bool),
+                                np.zeros(n) if arm_arm else np.full(n, np.nan), 0.0, labels)
     smms = []
-    for arm_robot, base, targets in zip(robots, (b0, b1), assignment.targets_per_arm(P, C),
+    for arm_robot, base, targets in zip(robots, bases,
+                                        assignment.targets_per_arm(P, C, param.targets),
                                         strict=True):
         world_to_base = np.linalg.inv(base)
         obstacles = [o.expressed_in(base) for o in environment.filter_obstacles()]
@@ -182,7 +198,7 @@ def evaluate_design(robot: Robot, rho: np.ndarray, P: np.ndarray, C: np.ndarray,
     if arm_arm:
         from smmdesign.smm.arm_arm import pair_compatibility
 
-        pc = pair_compatibility(robots, bases, (smms[0], smms[1]), md, m)
+        pc = pair_compatibility((robots[0], robots[1]), bases, (smms[0], smms[1]), md, m)
         success, fraction, pair_md, pair_m, best = (
             pc.pair_feasible, pc.compatible_fraction, pc.md_pair, pc.m_pair, pc.best_q)
     return DesignEvaluation(
@@ -191,5 +207,5 @@ def evaluate_design(robot: Robot, rho: np.ndarray, P: np.ndarray, C: np.ndarray,
         tau_md=float(pair_md.sum()), tau_m=float(pair_m.sum()), n_targets=n,
         shoulders_feasible=True, pair_md=pair_md, pair_m=pair_m, target_md=md, target_m=m,
         reachable=reach, best_q=best, base_in_world=bases,
-        smm=(smms[0], smms[1]) if record else None, arm_arm=arm_arm, pair_feasible=success,
-        compatible_fraction=fraction, paper_success_rate=paper_rate)
+        smm=tuple(smms) if record else None, arm_arm=arm_arm, pair_feasible=success,
+        compatible_fraction=fraction, paper_success_rate=paper_rate, arm_targets=labels)

@@ -15,7 +15,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from scipy.optimize import minimize
@@ -25,6 +25,9 @@ from smmdesign.metric.assignment import ArmAssignment
 from smmdesign.optimize.budget import BaselineBudget
 from smmdesign.optimize.mmc import MMCSettings, mmc_reach_many
 from smmdesign.robot.model import Robot
+
+if TYPE_CHECKING:
+    from smmdesign.design.parameterization import Parameterization
 
 METHODS = ("Powell", "Nelder-Mead")
 _SIMPLEX_STEP = 0.1  # Nelder-Mead initial simplex edge, as a fraction of each bound's width
@@ -79,49 +82,52 @@ def _check_targets(targets: np.ndarray, name: str) -> np.ndarray:
 
 def mmc_design_score(robot: Robot, rho: np.ndarray, P: np.ndarray, C: np.ndarray,
                      environment: Any, settings: MMCSettings | None = None,
-                     lazy: bool = False, assignment: ArmAssignment | None = None
-                     ) -> MMCDesignScore:
+                     lazy: bool = False, assignment: ArmAssignment | None = None,
+                     parameterization: Parameterization | None = None) -> MMCDesignScore:
     """Score one design with the MMC controller as the inner metric.
 
     Args:
-        robot: The arm model (both arms).
-        rho: Design (5,): x, y, z [m], pitch, camber [deg].
+        robot: The arm model (every arm).
+        rho: Design (n_fields,) of `parameterization` (the paper's x, y, z [m], pitch, camber
+            [deg] by default).
         P: Pepper targets in the world, (N, 4, 4), reached by arm `assignment.pepper_arm`.
         C: Cut targets in the world, (N, 4, 4), reached by the other arm.
         environment: A smmdesign.environment.Environment (for the shoulder check).
         settings: Controller settings (defaults when None).
-        lazy: Run arm 1 only for pairs whose arm 0 arrived (same score and success rate,
-            about half the time on hard task sets; skipped arm-1 entries read as failed).
+        lazy: Run arm k only for pairs whose arms before it arrived (same score and success
+            rate, about half the time on hard task sets; skipped entries read as failed).
         assignment: Which arm reaches P_i; None = arm 0 (B0). Per-arm arrays are in arm order.
+        parameterization: Where the bases go; None = the paper's dual-arm mount.
 
     Returns:
         The score, success rate and per-pair results.
     """
-    from smmdesign.design import base_poses, shoulder_feasible  # lazy: design imports environment
+    from smmdesign.design import DualArmMount, shoulder_feasible  # lazy: imports environment
 
     p_world, c_world = _check_targets(P, "P"), _check_targets(C, "C")
     if p_world.shape != c_world.shape:
         raise ConfigError(f"P and C must have the same shape, got {p_world.shape} and "
                           f"{c_world.shape}")
     n = p_world.shape[0]
-    rho = np.asarray(rho, dtype=float)
-    if not shoulder_feasible(robot, rho, environment):
-        return MMCDesignScore(score=0.0, success_rate=0.0, per_pair_mu=np.zeros((n, 2)),
-                              success=np.zeros((n, 2), dtype=bool), feasible=False)
-    b0_in_world, b1_in_world = base_poses(rho)
-    success = np.zeros((n, 2), dtype=bool)
-    mu = np.zeros((n, 2))
+    param = parameterization if parameterization is not None else DualArmMount()
+    rho = param.as_rho(rho)
+    n_arms = param.n_arms
+    if not shoulder_feasible(robot, rho, environment, param):
+        return MMCDesignScore(score=0.0, success_rate=0.0, per_pair_mu=np.zeros((n, n_arms)),
+                              success=np.zeros((n, n_arms), dtype=bool), feasible=False)
+    success = np.zeros((n, n_arms), dtype=bool)
+    mu = np.zeros((n, n_arms))
     todo = np.ones(n, dtype=bool)
     assignment = assignment if assignment is not None else ArmAssignment()
-    arm_targets = assignment.targets_per_arm(p_world, c_world)
-    for arm, (base_in_world, targets) in enumerate(zip((b0_in_world, b1_in_world), arm_targets,
+    arm_targets = assignment.targets_per_arm(p_world, c_world, param.targets)
+    for arm, (base_in_world, targets) in enumerate(zip(param.base_poses(rho), arm_targets,
                                                        strict=True)):
         targets_in_base = np.linalg.inv(base_in_world) @ targets[todo]  # T_base⁻¹ · T_world
         ok, _, arm_mu = mmc_reach_many(robot, targets_in_base, settings)
         success[todo, arm] = ok
         mu[todo, arm] = np.where(ok, arm_mu, 0.0)
         if lazy:
-            todo = success[:, 0].copy()
+            todo = np.asarray(success[:, :arm + 1].all(axis=1))
     both = success.all(axis=1)
     score = float(np.where(both, mu.min(axis=1), 0.0).sum())
     return MMCDesignScore(score=score, success_rate=float(both.mean()) if n else 0.0,
@@ -129,11 +135,14 @@ def mmc_design_score(robot: Robot, rho: np.ndarray, P: np.ndarray, C: np.ndarray
 
 
 def mmc_score_function(robot: Robot, P: np.ndarray, C: np.ndarray, environment: Any,
-                       settings: MMCSettings | None = None) -> Callable[[np.ndarray], float]:
+                       settings: MMCSettings | None = None,
+                       parameterization: Parameterization | None = None
+                       ) -> Callable[[np.ndarray], float]:
     """The score ρ -> mmc_design_score(..., lazy=True).score, ready for baseline_search."""
 
     def score_fn(rho: np.ndarray) -> float:
-        return mmc_design_score(robot, rho, P, C, environment, settings, lazy=True).score
+        return mmc_design_score(robot, rho, P, C, environment, settings, lazy=True,
+                                parameterization=parameterization).score
 
     return score_fn
 
@@ -145,9 +154,11 @@ class MMCObjective:
     """
 
     def __init__(self, robot: Any, environment: Any, settings: MMCSettings, P: np.ndarray,
-                 C: np.ndarray, assignment: ArmAssignment | None = None) -> None:
+                 C: np.ndarray, assignment: ArmAssignment | None = None,
+                 parameterization: Parameterization | None = None) -> None:
         self.robot, self.environment, self.settings = robot, environment, settings
         self.P, self.C, self.assignment = P, C, assignment
+        self.parameterization = parameterization
         self._robot: Robot | None = None
 
     def __getstate__(self) -> dict[str, Any]:
@@ -157,7 +168,8 @@ class MMCObjective:
         if self._robot is None:
             self._robot = self.robot.load()
         return mmc_design_score(self._robot, rho, self.P, self.C, self.environment,
-                                self.settings, lazy=True, assignment=self.assignment).score
+                                self.settings, lazy=True, assignment=self.assignment,
+                                parameterization=self.parameterization).score
 
 
 class _BudgetExhausted(Exception):

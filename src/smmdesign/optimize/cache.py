@@ -36,7 +36,6 @@ import numpy as np
 import pandas as pd
 
 import smmdesign
-from smmdesign.design.parameterization import DESIGN_FIELDS, N_DESIGN
 from smmdesign.design.space import SearchSpace
 from smmdesign.errors import ArtifactError, ConfigError
 from smmdesign.io import SCHEMA_VERSION, atomic_path
@@ -166,7 +165,7 @@ class DesignCache:
             raise ArtifactError(f"{where} is unreadable: {exc}") from exc
         self._columns = list(columns)
         self._rows = {}
-        index = data["index"].astype(np.int64).reshape(-1, N_DESIGN)
+        index = data["index"].astype(np.int64).reshape(-1, self.space.dim)
         for i, key in enumerate(map(tuple, index.tolist())):
             row = {"objective": float(data["objective"][i]), "seconds": float(data["seconds"][i])}
             for name in self._columns:
@@ -178,8 +177,8 @@ class DesignCache:
 
     def _write(self) -> None:
         keys = list(self._rows)
-        index = np.array(keys, dtype=np.int64).reshape(-1, N_DESIGN)
-        rho = self.space.value(index) if len(keys) else np.zeros((0, N_DESIGN))
+        index = np.array(keys, dtype=np.int64).reshape(-1, self.space.dim)
+        rho = self.space.value(index) if len(keys) else np.zeros((0, self.space.dim))
         with atomic_path(self.path) as tmp, h5py.File(tmp, "w") as f:
             f.attrs["complete"] = False
             f.create_dataset("index", data=index)
@@ -190,7 +189,7 @@ class DesignCache:
             f.attrs["kind"] = "design_cache"
             f.attrs["schema_version"] = SCHEMA_VERSION
             f.attrs["package_version"] = smmdesign.__version__
-            f.attrs["design_fields"] = json.dumps(list(DESIGN_FIELDS))
+            f.attrs["design_fields"] = json.dumps(list(self.space.fields))
             f.attrs["space_json"] = self._space_json
             f.attrs["meta_json"] = self._meta_json
             f.attrs["meta_hash"] = meta_hash(self.meta)
@@ -249,10 +248,10 @@ class DesignCache:
         """One row per cached design in evaluation order: the design fields, grid index
         columns `k_<field>`, objective, the extra columns and seconds."""
         keys = list(self._rows)
-        index = np.array(keys, dtype=np.int64).reshape(-1, N_DESIGN)
-        rho = self.space.value(index) if keys else np.zeros((0, N_DESIGN))
-        table: dict[str, Any] = {name: rho[:, j] for j, name in enumerate(DESIGN_FIELDS)}
-        table.update({f"k_{name}": index[:, j] for j, name in enumerate(DESIGN_FIELDS)})
+        index = np.array(keys, dtype=np.int64).reshape(-1, self.space.dim)
+        rho = self.space.value(index) if keys else np.zeros((0, self.space.dim))
+        table: dict[str, Any] = {name: rho[:, j] for j, name in enumerate(self.space.fields)}
+        table.update({f"k_{name}": index[:, j] for j, name in enumerate(self.space.fields)})
         for name in ("objective", *self._columns, "seconds"):
             table[name] = np.array([self._rows[k].get(name, np.nan) for k in keys], dtype=float)
         return pd.DataFrame(table)
@@ -273,8 +272,9 @@ def cache_records(path: str | Path) -> pd.DataFrame:
             if f.attrs.get("schema_version") != SCHEMA_VERSION:
                 raise ArtifactError(f"{where} has another schema version")
             columns = json.loads(f.attrs.get("columns_json", "[]"))
-            rho = f["rho"][()].reshape(-1, N_DESIGN)
-            table: dict[str, Any] = {name: rho[:, j] for j, name in enumerate(DESIGN_FIELDS)}
+            fields = json.loads(f.attrs["design_fields"])
+            rho = f["rho"][()].reshape(-1, len(fields))
+            table: dict[str, Any] = {name: rho[:, j] for j, name in enumerate(fields)}
             for name in ("objective", *columns, "seconds"):
                 table[name] = f[name][()]
     except OSError as exc:

@@ -2,16 +2,17 @@
 
 The sub-grid keeps the search space's box and takes a coarser step per field (a multiple of the
 space's step, so that every swept design is a grid design the optimizers can reach). The sweep
-is split into shards of consecutive designs (C order over the five fields); each shard is one
-job, and the merged file holds every design once, in sweep order.
+is split into shards of consecutive designs (C order over the d fields of the parameterization);
+each shard is one job, and the merged file holds every design once, in sweep order.
 
 Layout of a shard or the merged file (HDF5, kind `landscape` / `landscape_shard`):
-    index (n, 5) int64   grid index of the design in the search space
-    rho (n, 5)           the design (x, y, z [m], pitch, camber [deg])
+    index (n, d) int64   grid index of the design in the search space
+    rho (n, d)           the design (the paper's: x, y, z [m], pitch, camber [deg])
     md, m, sr_md (n,)    objective per optimizer metric (τ_MD/N, τ_M/N, SR + SR_TIE·MD)
     success_rate (n,)    fraction of reachable pairs
     shoulders_feasible (n,) bool
-attrs: kind, schema_version, package_version, complete, space_json, step_json, n_designs (of
+attrs: kind, schema_version, package_version, complete, design_fields (JSON list), space_json,
+step_json, n_designs (of
 the whole sweep), shard, n_shards (shards only), meta_json (what the values depend on).
 """
 
@@ -27,7 +28,6 @@ import h5py
 import numpy as np
 
 import smmdesign
-from smmdesign.design.parameterization import DESIGN_FIELDS, N_DESIGN
 from smmdesign.design.space import DIVIDE_RTOL, SearchSpace
 from smmdesign.errors import ArtifactError, ConfigError
 from smmdesign.io import SCHEMA_VERSION, atomic_path
@@ -40,11 +40,11 @@ class LandscapeSettings:
     """Config section `landscape`.
 
     Attributes:
-        step: Sub-grid step per design field (x, y, z [m], pitch, camber [deg]).
+        step: Sub-grid step per design field, as (field, step) pairs (units of the field).
         shards: Number of shard jobs (>= 1).
     """
 
-    step: tuple[float, float, float, float, float]
+    step: tuple[tuple[str, float], ...]
     shards: int = 8
 
     def __post_init__(self) -> None:
@@ -56,8 +56,25 @@ class LandscapeSettings:
     def from_config(cls, section: Mapping[str, Any]) -> LandscapeSettings:
         """From the validated config section `landscape`."""
         step = section["step"]
-        return cls(step=tuple(float(step[k]) for k in DESIGN_FIELDS),  # type: ignore[arg-type]
+        if not isinstance(step, Mapping):
+            raise ConfigError(f"config field 'landscape.step': got {step!r}; expected a mapping "
+                              "{field: step}")
+        return cls(step=tuple((str(k), float(v)) for k, v in step.items()),
                    shards=int(section.get("shards", 8)))
+
+    def step_for(self, space: SearchSpace) -> np.ndarray:
+        """The steps (d,) in the order of `space.fields`.
+
+        Raises:
+            ConfigError: If a field of the space has no step, or a step names no field.
+        """
+        steps = dict(self.step)
+        missing = [f for f in space.fields if f not in steps]
+        extra = [f for f in steps if f not in space.fields]
+        if missing or extra:
+            raise ConfigError(f"config field 'landscape.step': needs exactly the design fields "
+                              f"{list(space.fields)}; missing {missing}, unknown {extra}")
+        return np.array([steps[f] for f in space.fields])
 
     def subgrid(self, space: SearchSpace) -> SearchSpace:
         """The swept grid: the space's box with this step.
@@ -66,19 +83,20 @@ class LandscapeSettings:
             ConfigError: If a step is not a multiple of the space's step or does not divide
                 the field's range.
         """
-        for j, name in enumerate(DESIGN_FIELDS):
-            k = self.step[j] / space.step[j]
+        step = self.step_for(space)
+        for j, name in enumerate(space.fields):
+            k = step[j] / space.step[j]
             if not (k >= 1.0 - DIVIDE_RTOL and abs(k - round(k)) <= DIVIDE_RTOL * max(1.0, k)):
                 raise ConfigError(
-                    f"config field 'landscape.step.{name}': {self.step[j]:g} is not a multiple "
+                    f"config field 'landscape.step.{name}': {step[j]:g} is not a multiple "
                     f"of design.space.{name}.step = {space.step[j]:g}")
         try:
-            return SearchSpace(space.lower, space.upper, np.asarray(self.step))
+            return SearchSpace(space.lower, space.upper, step, space.fields)
         except ConfigError as exc:
             raise ConfigError(f"config field 'landscape.step': {exc}") from None
 
     def shard_designs(self, space: SearchSpace, shard: int) -> np.ndarray:
-        """The designs (n, 5) of shard `shard` (0 .. shards-1), consecutive in sweep order."""
+        """The designs (n, d) of shard `shard` (0 .. shards-1), consecutive in sweep order."""
         if not 0 <= shard < self.shards:
             raise ConfigError(f"landscape shard {shard} outside 0..{self.shards - 1}")
         sub = self.subgrid(space)
@@ -89,7 +107,7 @@ class LandscapeSettings:
 
 def sweep_shard(score: Callable[[np.ndarray], Mapping[str, float]],
                 designs: np.ndarray) -> dict[str, np.ndarray]:
-    """Score every design (n, 5) -> COLUMNS and shoulders_feasible, one row per design.
+    """Score every design (n, d) -> COLUMNS and shoulders_feasible, one row per design.
 
     `score(rho)` returns success_rate, md, m and shoulders_feasible (a DesignObjective does).
     """
@@ -111,17 +129,17 @@ def write_landscape(path: str | Path, space: SearchSpace, step: Sequence[float],
                     meta: Mapping[str, Any], n_designs: int, shard: int | None = None,
                     n_shards: int | None = None) -> None:
     """Write a shard (shard given) or the merged landscape atomically."""
-    designs = np.asarray(designs, dtype=float).reshape(-1, N_DESIGN)
+    designs = np.asarray(designs, dtype=float).reshape(-1, space.dim)
     with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
         f.attrs["complete"] = False
-        f["index"] = np.asarray(space.index(designs), dtype=np.int64).reshape(-1, N_DESIGN)
+        f["index"] = np.asarray(space.index(designs), dtype=np.int64).reshape(-1, space.dim)
         f["rho"] = designs
         for name in (*COLUMNS, "shoulders_feasible"):
             f[name] = np.asarray(values[name])
         f.attrs["kind"] = "landscape" if shard is None else "landscape_shard"
         f.attrs["schema_version"] = SCHEMA_VERSION
         f.attrs["package_version"] = smmdesign.__version__
-        f.attrs["design_fields"] = json.dumps(list(DESIGN_FIELDS))
+        f.attrs["design_fields"] = json.dumps(list(space.fields))
         f.attrs["space_json"] = json.dumps(space.to_config(), sort_keys=True)
         f.attrs["step_json"] = json.dumps([float(v) for v in step])
         f.attrs["meta_json"] = json.dumps(dict(meta), sort_keys=True)
@@ -150,7 +168,8 @@ def read_landscape(path: str | Path) -> dict[str, Any]:
                                                     "shoulders_feasible")}
     except OSError as exc:
         raise ArtifactError(f"{where} is unreadable: {exc}") from exc
-    return {**data, "attrs": attrs}
+    fields = json.loads(attrs["design_fields"]) if "design_fields" in attrs else []
+    return {**data, "attrs": attrs, "fields": tuple(fields)}
 
 
 def merge_shards(paths: Sequence[str | Path]) -> dict[str, Any]:
@@ -175,4 +194,4 @@ def merge_shards(paths: Sequence[str | Path]) -> dict[str, Any]:
     if len(merged["rho"]) != int(first["n_designs"]):
         raise ArtifactError(f"landscape shards hold {len(merged['rho'])} designs, expected "
                             f"{int(first['n_designs'])}")
-    return {**merged, "attrs": first}
+    return {**merged, "attrs": first, "fields": parts[0]["fields"]}

@@ -19,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from smmdesign.design.parameterization import Parameterization
 from smmdesign.environment import Environment
 from smmdesign.fingerprint import code_fingerprint
 from smmdesign.metric.task_metric import METRICS, MetricSettings, SmmSettings, evaluate_design
@@ -79,6 +80,7 @@ class DesignObjective:
         P: Pepper targets, world frames (N, 4, 4).
         C: Cut targets, world frames (N, 4, 4).
         task_metric: Which arm reaches P, and whether the arms must fit together (arm-arm).
+        parameterization: Where a design puts the arms; None = the paper's dual-arm mount.
     """
 
     robot: RobotSettings
@@ -88,6 +90,7 @@ class DesignObjective:
     P: np.ndarray
     C: np.ndarray
     task_metric: MetricSettings = field(default_factory=MetricSettings)
+    parameterization: Parameterization | None = None
     _robot: Any = field(default=None, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -101,6 +104,6 @@ class DesignObjective:
             self._robot = self.robot.load()
         ev = evaluate_design(self._robot, np.asarray(rho, float), self.P, self.C,
                              self.environment, self.smm, metric=self.task_metric,
-                             tools=self.robot.tools)
+                             tools=self.robot.tools, parameterization=self.parameterization)
         numbers = evaluation_numbers(ev)
         return {"objective": objective_of(self.metric, numbers), **numbers}

@@ -1,10 +1,10 @@
 """PSO over the design grid with memoized evaluations (paper Secs. III and IV-D).
 
 The swarm is pyswarms' global-best PSO, stepped through its backend (`create_swarm`, `Star`
-topology, `compute_pbest`): each iteration snaps every particle to the grid, evaluates each unique
-grid design that is not memoized yet (in grid-index order, in parallel processes when threads > 1,
-each result stored in the design cache as soon as it completes), then moves the swarm. pyswarms
-minimises, so its cost is -objective.
+topology, `compute_pbest`): each iteration hands the particles to the shared Evaluator
+(optimize/evaluator.py: snapped to the grid, each unique design not memoized yet evaluated in
+grid-index order, in parallel processes when threads > 1, stored in the design cache as soon as it
+completes), then moves the swarm. pyswarms minimises, so its cost is -objective.
 
 Determinism: the initial positions come from a seeded numpy Generator; pyswarms draws from the
 global numpy RNG, so it runs on its own seeded global state, swapped in around every pyswarms
@@ -16,50 +16,19 @@ where it was killed.
 
 from __future__ import annotations
 
-import ctypes
-import multiprocessing
 import os
-import signal
-import sys
 import time
 from collections.abc import Callable, Iterator, Mapping
-from concurrent.futures import Future, ProcessPoolExecutor, as_completed
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
-from smmdesign.design.parameterization import DESIGN_FIELDS, N_DESIGN
 from smmdesign.design.space import SearchSpace
 from smmdesign.errors import ConfigError
-from smmdesign.optimize.cache import check_record
-
-Objective = Callable[[np.ndarray], Mapping[str, Any]]
-_START_METHOD = "spawn"  # workers never inherit locks, PyBullet clients or h5py handles
-_PR_SET_PDEATHSIG = 1  # linux/prctl.h
-
-
-class Memo(Protocol):
-    """What run_pso needs from a cache: DesignCache satisfies it."""
-
-    def get(self, rho: np.ndarray) -> dict[str, float] | None: ...
-    def put(self, rho: np.ndarray, record: Mapping[str, Any]) -> None: ...
-
-
-class _MemoryMemo:
-    """The memo used when no persistent cache is given."""
-
-    def __init__(self, space: SearchSpace) -> None:
-        self.space = space
-        self._rows: dict[tuple[int, ...], dict[str, float]] = {}
-
-    def get(self, rho: np.ndarray) -> dict[str, float] | None:
-        return self._rows.get(self.space.index(rho))  # type: ignore[arg-type]
-
-    def put(self, rho: np.ndarray, record: Mapping[str, Any]) -> None:
-        self._rows[self.space.index(rho)] = dict(record)  # type: ignore[index]
+from smmdesign.optimize.evaluator import Evaluator, Memo, Objective
 
 
 @dataclass(frozen=True)
@@ -67,9 +36,9 @@ class IterationInfo:
     """What on_iteration receives after each iteration."""
 
     iteration: int
-    positions: np.ndarray  # (n_particles, 5) snapped designs evaluated this iteration
+    positions: np.ndarray  # (n_particles, d) snapped designs evaluated this iteration
     objectives: np.ndarray  # (n_particles,)
-    best_rho: np.ndarray  # (5,) best design so far
+    best_rho: np.ndarray  # (d,) best design so far
     best_value: float
     n_new_evaluations: int
     n_cache_hits: int
@@ -127,80 +96,6 @@ class _GlobalRandomScope:
         finally:
             self._state = np.random.get_state()  # noqa: NPY002
             np.random.set_state(outer)  # noqa: NPY002
-
-
-# ---- evaluation (also in worker processes) ------------------------------------------------------
-_WORKER_OBJECTIVE: Objective | None = None
-
-
-def _die_with_parent(parent_pid: int) -> None:
-    """Make this worker die when the optimizer process does (Linux), so a killed run leaves
-    no orphan evaluating queued designs whose results nobody stores."""
-    if sys.platform.startswith("linux"):
-        try:
-            libc = ctypes.CDLL(None, use_errno=True)
-            libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
-        except (OSError, AttributeError):
-            pass
-    if os.getppid() != parent_pid:  # the parent died before prctl took effect
-        os._exit(1)
-
-
-def _init_worker(objective: Objective, parent_pid: int) -> None:
-    global _WORKER_OBJECTIVE
-    _die_with_parent(parent_pid)
-    _WORKER_OBJECTIVE = objective
-
-
-def _timed_call(objective: Objective, rho: np.ndarray) -> dict[str, float]:
-    start = time.perf_counter()
-    record = dict(objective(rho.copy()))
-    record.setdefault("seconds", time.perf_counter() - start)
-    return check_record(record)
-
-
-def _worker_call(rho: np.ndarray) -> dict[str, float]:
-    assert _WORKER_OBJECTIVE is not None, "worker not initialised"
-    return _timed_call(_WORKER_OBJECTIVE, rho)
-
-
-def _evaluate_pending(pending: list[np.ndarray], objective: Objective, memo: Memo,
-                      pool: ProcessPoolExecutor | None) -> None:
-    """Evaluate designs (in the given order) and put each record as soon as it completes."""
-    if pool is None:
-        for rho in pending:
-            memo.put(rho, _timed_call(objective, rho))
-        return
-    futures: dict[Future[dict[str, float]], np.ndarray] = {
-        pool.submit(_worker_call, rho): rho for rho in pending}
-    failure: BaseException | None = None
-    for fut in as_completed(futures):
-        if fut.cancelled():
-            continue
-        error = fut.exception()
-        if error is None:
-            memo.put(futures[fut], fut.result())  # stored as soon as it completes
-        elif failure is None:
-            failure = error
-            for other in futures:  # drop the queued ones; the running ones still finish
-                other.cancel()
-    if failure is not None:
-        raise failure
-
-
-def _evaluate_swarm(positions: np.ndarray, space: SearchSpace, objective: Objective, memo: Memo,
-                    pool: ProcessPoolExecutor | None) -> tuple[np.ndarray, int]:
-    """Objectives (n,) of snapped positions (n, 5) and the number of new evaluations."""
-    index = np.asarray(space.index(positions)).reshape(-1, N_DESIGN)
-    unique = np.unique(index, axis=0)  # lexicographic grid-index order
-    pending = [space.value(k) for k in unique if memo.get(space.value(k)) is None]
-    _evaluate_pending(pending, objective, memo, pool)
-    values = np.empty(len(positions))
-    for i, k in enumerate(index):
-        row = memo.get(space.value(k))
-        assert row is not None
-        values[i] = row["objective"]
-    return values, len(pending)
 
 
 # ---- the optimizer ----------------------------------------------------------------------------
@@ -284,17 +179,14 @@ def run_pso(objective: Objective, space: SearchSpace, n_particles: int = 30,
         The best design, its value, evaluation counts and the per-iteration history.
     """
     _validate(n_particles, iterations, threads, inertia, c1, c2)
-    cache_space = getattr(cache, "space", space)
-    if cache_space != space:
-        raise ConfigError(f"the design cache was opened for another search space "
-                          f"{cache_space.to_config()} than the one optimized {space.to_config()}")
+    evaluator = Evaluator(objective, space, cache, threads)
     with _pyswarms_logging_untouched():  # lazy import: pyswarms imports matplotlib
         from pyswarms.backend import compute_pbest, create_swarm
         from pyswarms.backend.handlers import BoundaryHandler, VelocityHandler
         from pyswarms.backend.topology import Star
 
     start = time.perf_counter()
-    memo: Memo = cache if cache is not None else _MemoryMemo(space)
+    memo = evaluator.memo
     init_seq, swarm_seq = np.random.SeedSequence(seed).spawn(2)
     rng = np.random.default_rng(init_seq)
     randomness = _GlobalRandomScope(int(swarm_seq.generate_state(1)[0]))
@@ -304,7 +196,7 @@ def run_pso(objective: Objective, space: SearchSpace, n_particles: int = 30,
         bh = BoundaryHandler(strategy=boundary)
         vh = VelocityHandler(strategy="unmodified")
     with randomness.active():
-        swarm = create_swarm(n_particles=n_particles, dimensions=N_DESIGN, bounds=bounds,
+        swarm = create_swarm(n_particles=n_particles, dimensions=space.dim, bounds=bounds,
                              options={"c1": c1, "c2": c2, "w": inertia},
                              init_pos=space.sample(n_particles, rng))
     swarm.pbest_cost = np.full(n_particles, np.inf)
@@ -312,18 +204,13 @@ def run_pso(objective: Objective, space: SearchSpace, n_particles: int = 30,
     vh.memory = swarm.position
 
     rows: list[dict[str, Any]] = []
-    all_positions = np.zeros((iterations, n_particles, N_DESIGN))
+    all_positions = np.zeros((iterations, n_particles, space.dim))
     all_values = np.zeros((iterations, n_particles))
-    pool = None
-    if threads > 1:
-        pool = ProcessPoolExecutor(max_workers=threads, initializer=_init_worker,
-                                   initargs=(objective, os.getpid()),
-                                   mp_context=multiprocessing.get_context(_START_METHOD))
-    try:
+    with evaluator:
         for it in range(iterations):
             t0 = time.perf_counter()
             swarm.position = space.snap(swarm.position)
-            values, n_new = _evaluate_swarm(swarm.position, space, objective, memo, pool)
+            values, n_new = evaluator.evaluate(swarm.position)
             swarm.current_cost = -values
             swarm.pbest_pos, swarm.pbest_cost = compute_pbest(swarm)
             swarm.best_pos, swarm.best_cost = topology.compute_gbest(swarm)
@@ -341,18 +228,15 @@ def run_pso(objective: Objective, space: SearchSpace, n_particles: int = 30,
             row = {"iteration": it, "best_objective": info.best_value,
                    "mean_objective": float(values.mean()), "n_new_evaluations": n_new,
                    "n_cache_hits": info.n_cache_hits, "seconds": info.seconds}
-            row.update({f"best_{name}": float(best_rho[j]) for j, name in enumerate(DESIGN_FIELDS)})
+            row.update({f"best_{name}": float(best_rho[j]) for j, name in enumerate(space.fields)})
             rows.append(row)
             if on_iteration is not None:
                 on_iteration(info)
-    finally:
-        if pool is not None:
-            pool.shutdown(wait=True, cancel_futures=True)
     history = pd.DataFrame(rows)
     best_record = memo.get(best_rho)
     assert best_record is not None
     evaluations = int(history["n_new_evaluations"].sum())
-    visited = np.unique(np.asarray(space.index(all_positions.reshape(-1, N_DESIGN))), axis=0)
+    visited = np.unique(np.asarray(space.index(all_positions.reshape(-1, space.dim))), axis=0)
     visited_seconds = np.array([(memo.get(space.value(k)) or {}).get("seconds", np.nan)
                                 for k in visited], dtype=float)
     return PSOResult(best_rho=best_rho, best_value=float(best_record["objective"]),

@@ -89,26 +89,33 @@ SLICES = (("x", "z"), ("y", "z"), ("pitch_deg", "camber_deg"))
 
 def plot_landscape_slices(rho: np.ndarray, values: np.ndarray, best: np.ndarray,
                           methods: Mapping[str, np.ndarray], label: str,
-                          path: str | Path, slices: Sequence[tuple[str, str]] = SLICES) -> None:
+                          path: str | Path, slices: Sequence[tuple[str, str]] | None = None,
+                          fields: Sequence[str] = DESIGN_FIELDS) -> None:
     """Heat maps of `values` on 2-D slices of the swept grid through the best design.
 
     Args:
-        rho: (n, 5) swept designs.
+        rho: (n, d) swept designs over `fields`.
         values: (n,) the objective shown.
         best: (5,) the slice point (the best swept design).
         methods: method -> design (5,), marked where it lies near the slice plane.
         label: Colour-bar label.
         path: Output PNG.
-        slices: Pairs of design fields, one panel each.
+        slices: Pairs of design fields, one panel each; None = SLICES for the paper's fields,
+            else consecutive pairs of `fields`.
+        fields: The design fields (columns of rho).
     """
+    fields = list(fields)
+    if slices is None:
+        slices = SLICES if tuple(fields) == DESIGN_FIELDS else [
+            (fields[j], fields[j + 1]) for j in range(0, len(fields) - 1, 2)]
     import matplotlib.pyplot as plt
 
     sns.set_theme(style="white", context="paper", font_scale=1.0)
     fig, axes = plt.subplots(1, len(slices), figsize=(4.3 * len(slices), 3.6), squeeze=False)
     vmax = float(np.nanmax(values)) if values.size else 1.0
     for ax, (fx, fy) in zip(axes[0], slices, strict=True):
-        jx, jy = DESIGN_FIELDS.index(fx), DESIGN_FIELDS.index(fy)
-        others = [j for j in range(5) if j not in (jx, jy)]
+        jx, jy = fields.index(fx), fields.index(fy)
+        others = [j for j in range(len(fields)) if j not in (jx, jy)]
         on = np.all(np.isclose(rho[:, others], best[others], atol=1e-9), axis=1)
         xs, ys = np.unique(rho[on, jx]), np.unique(rho[on, jy])
         grid = np.full((ys.size, xs.size), np.nan)
@@ -122,7 +129,7 @@ def plot_landscape_slices(rho: np.ndarray, values: np.ndarray, best: np.ndarray,
                         xytext=(3, 3), textcoords="offset points")
         ax.set_xlabel(fx)
         ax.set_ylabel(fy)
-        fixed = ", ".join(f"{DESIGN_FIELDS[j]}={best[j]:g}" for j in others)
+        fixed = ", ".join(f"{fields[j]}={best[j]:g}" for j in others)
         ax.set_title(f"through the best: {fixed}", fontsize=8)
         fig.colorbar(mesh, ax=ax, label=label)
     save(fig, path)

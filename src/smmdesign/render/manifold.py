@@ -21,6 +21,11 @@ STAGE_NAMES = {1: "joint limits", 2: "self-collision", 3: "ground / obstacle"}
 STAGE_GREY = {1: "0.78", 2: "0.55", 3: "0.30"}
 
 
+def arm_groups(cache: Mapping[str, Any]) -> list[str]:
+    """The arm groups of a read SMM cache in arm order: 'arm0', 'arm1', ..."""
+    return sorted((k for k in cache if k.startswith("arm")), key=lambda k: int(k[3:]))
+
+
 def pick_cache_pair(cache: Mapping[str, Any]) -> int:
     """The pair to show: the successful pair with the highest MD, else the one with most samples
     in U (summed over both arms), else pair 0."""
@@ -30,7 +35,7 @@ def pick_cache_pair(cache: Mapping[str, Any]) -> int:
         return int(np.argmax(np.where(success, np.asarray(pairs["md"], float), -np.inf)))
     n = success.size
     kept = sum(np.bincount(cache[a]["target"][cache[a]["feasible"]], minlength=n)[:n]
-               for a in ("arm0", "arm1"))
+               for a in arm_groups(cache))
     return int(np.argmax(kept)) if n else 0
 
 
@@ -124,12 +129,15 @@ def write_smm_figure(output: str | Path, cache_path: str | Path, pair: int | Non
     pair = pick_cache_pair(cache) if pair is None else int(pair)
     if not 0 <= pair < n_pairs:
         raise ConfigError(f"SMM figure pair {pair} outside 0..{n_pairs - 1}")
-    arms = [arm_manifold(cache, a, pair) for a in (0, 1)]
+    groups = arm_groups(cache)
+    arms = [arm_manifold(cache, a, pair) for a in range(len(groups))]
     mus = np.concatenate([m["mu"][m["feasible"]] for m in arms] + [np.zeros(1)])
     norm = matplotlib.colors.Normalize(0.0, max(float(mus.max()), 1e-6))
-    fig, axes = plt.subplots(8, 2, figsize=(11, 13), sharex="col", layout="constrained")
-    for col, (man, arm) in enumerate(zip(arms, (0, 1), strict=True)):
-        reach = "P (pepper)" if arm == 0 else "C (peduncle)"
+    fig, axes = plt.subplots(8, len(arms), figsize=(5.5 * len(arms), 13), sharex="col",
+                             layout="constrained", squeeze=False)
+    for col, (man, arm) in enumerate(zip(arms, range(len(arms)), strict=True)):
+        target = str(cache[groups[arm]]["attrs"].get("reaches", "P" if arm == 0 else "C"))
+        reach = "P (pepper)" if target == "P" else "C (peduncle)"
         n_comp = np.unique(man["component"]).size
         axes[0, col].set_title(f"arm {arm} -> {reach}: {man['s'].size} samples, {n_comp} "
                                f"component(s), {int(man['feasible'].sum())} in U", fontsize=10)

@@ -253,7 +253,7 @@ def build_scene(client: int, scene: Scene, urdf: Path) -> SceneBodies:
     out.framed += out.peppers
     tool = np.asarray(scene.tool_offset, float)
     ghosted = scene.ghost_q is not None and len(scene.ghost_q) > 0
-    for arm in range(2):
+    for arm in range(len(scene.base_in_world)):
         q = np.asarray(scene.q[arm], float)
         links = "fixed" if ghosted and arm == scene.ghost_arm and np.all(np.isfinite(q)) else "all"
         out.arms += _add_arm(client, urdf, scene.base_in_world[arm], q, ARM_TINT[arm], tool,
@@ -276,8 +276,8 @@ def design_scene(base_in_world: np.ndarray, q: np.ndarray, P: np.ndarray, C: np.
     """The scene of a design reaching pair `pair` of a task set.
 
     Args:
-        base_in_world: (2, 4, 4) base poses B0, B1.
-        q: (2, 7) the pair's configurations [rad] (NaN rows: arm without one).
+        base_in_world: (n_arms, 4, 4) base poses (the paper's B0, B1).
+        q: (n_arms, 7) the pair's configurations [rad] (NaN rows: arm without one).
         P: (N, 4, 4) pepper frames; C: (N, 4, 4) cut frames (world).
         pair: The pair reached, 0..N-1; the others are drawn as dark peppers.
         ridge: The canopy (default: the paper's).

@@ -16,7 +16,7 @@ import numpy as np
 
 from smmdesign.errors import ConfigError
 from smmdesign.io import atomic_path
-from smmdesign.render.manifold import arm_manifold, pick_cache_pair
+from smmdesign.render.manifold import arm_groups, arm_manifold, pick_cache_pair
 from smmdesign.render.markers import tool_parts
 from smmdesign.render.meshes import Mesh, box_mesh, link_meshes
 from smmdesign.render.scene import RidgeGeometry, ridge_mesh
@@ -38,8 +38,9 @@ _SCRIPT = """
     box.appendChild(d);
   }
   slider('smm-pair', 'pair', D.n_pairs - 1);
-  slider('smm-arm0', 'arm 0 along its SMM', 0);
-  slider('smm-arm1', 'arm 1 along its SMM', 0);
+  for (var a0 = 0; a0 < D.n_arms; a0++) {
+    slider('smm-arm' + a0, 'arm ' + a0 + ' along its SMM', 0);
+  }
   gd.parentNode.insertBefore(box, gd);
   function pose(arm, pair, k) {
     var confs = D.poses[pair][arm];
@@ -66,7 +67,7 @@ _SCRIPT = """
   }
   function setPair() {
     var pair = +document.getElementById('smm-pair').value;
-    for (var a = 0; a < 2; a++) {
+    for (var a = 0; a < D.n_arms; a++) {
       var s = document.getElementById('smm-arm' + a);
       s.max = Math.max(D.poses[pair][a].length - 1, 0);
       s.value = D.best[pair][a];
@@ -77,11 +78,12 @@ _SCRIPT = """
                         z: [D.frame_xyz[pair][2]]}, [D.frame_trace]);
     document.getElementById('smm-pairv').textContent = pair + ' (MD ' +
       D.pair_md[pair].toFixed(4) + (D.success[pair] ? ')' : ', not reached)');
-    moveArm(0); moveArm(1);
+    for (var b = 0; b < D.n_arms; b++) { moveArm(b); }
   }
   document.getElementById('smm-pair').addEventListener('input', setPair);
-  document.getElementById('smm-arm0').addEventListener('input', function () { moveArm(0); });
-  document.getElementById('smm-arm1').addEventListener('input', function () { moveArm(1); });
+  D.arm_traces.forEach(function (_, a) {
+    document.getElementById('smm-arm' + a).addEventListener('input', function () { moveArm(a); });
+  });
   document.getElementById('smm-pair').value = D.start_pair;
   setPair();
 })();
@@ -123,12 +125,13 @@ def viewer_data(cache: dict[str, Any], P: np.ndarray, C: np.ndarray, robot: Any,
     """Poses (3x4 row-major, world) of every frame for up to `max_configs` configurations in U
     spread along each arm's SMM, per pair; their μ; the best (max-μ) index per pair and arm."""
     n = P.shape[0]
+    n_arms = len(arm_groups(cache))
     poses: list[list[list[Any]]] = []
     mus: list[list[list[float]]] = []
     best: list[list[int]] = []
     for pair in range(n):
         row, mrow, brow = [], [], []
-        for arm in (0, 1):
+        for arm in range(n_arms):
             man = arm_manifold(cache, arm, pair)
             kept = np.flatnonzero(man["feasible"])
             if kept.size > max_configs:
@@ -194,8 +197,9 @@ def write_viewer(output: str | Path, cache_path: str | Path, taskset_path: str |
                                line={"color": ["#e61a1a", "#e61a1a", "#e61a1a", "#1ab31a",
                                                "#1ab31a", "#1ab31a", "#1a40f2", "#1a40f2",
                                                "#1a40f2"] * 2, "width": 6}))
-    arm_traces: list[list[int]] = [[], []]
-    for arm in (0, 1):
+    n_arms = len(arm_groups(cache))
+    arm_traces: list[list[int]] = [[] for _ in range(n_arms)]
+    for arm in range(n_arms):
         for (v, f), role in zip(meshes, roles, strict=True):
             colour = {"base": BASE_COLOURS[arm], "tool": "#303236"}.get(role, ARM_COLOURS[arm])
             arm_traces[arm].append(len(fig.data))
@@ -204,9 +208,9 @@ def write_viewer(output: str | Path, cache_path: str | Path, taskset_path: str |
                                     lighting={"ambient": 0.45, "diffuse": 0.8, "specular": 0.2},
                                     name=f"arm {arm}", showlegend=False, hoverinfo="skip"))
     rest = [np.asarray(cache[f"arm{a}"]["base_in_world"], float) @ robot.link_poses(np.zeros(7))
-            for a in (0, 1)]
+            for a in range(n_arms)]
     payload = {
-        **data, "n_pairs": len(P), "links": [np.round(v, 5).reshape(-1).tolist()
+        **data, "n_pairs": len(P), "n_arms": n_arms, "links": [np.round(v, 5).reshape(-1).tolist()
                                              for v, _ in meshes],
         "link_of": frames, "arm_traces": arm_traces, "pair_trace": 2, "frame_trace": 3,
         "pair_xyz": pair_xyz, "frame_xyz": frame_xyz,

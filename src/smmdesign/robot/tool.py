@@ -177,6 +177,11 @@ class ToolSettings:
         return ((self.pepper, self.peduncle) if pepper_arm == 0
                 else (self.peduncle, self.pepper))
 
+    def per_target(self, labels: tuple[str, ...]) -> tuple[Tool | None, ...]:
+        """The tool of each arm from the target it reaches: "P" the pepper tool, "C" the
+        peduncle tool."""
+        return tuple(self.pepper if t == "P" else self.peduncle for t in labels)
+
 
 def attach_tool(robot: Robot, tool: Tool | None) -> Robot:
     """The robot carrying `tool`: its TCP becomes the tool point and the tool capsules are

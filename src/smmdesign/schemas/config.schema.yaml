@@ -65,6 +65,14 @@ $defs:
       max: {type: number, description: Largest grid value (min + k * step for an integer k).}
       step: {type: number, exclusiveMinimum: 0, description: Grid step (> 0).}
 properties:
+  results:
+    description: >
+      Folder every output of the workflow goes to (relative to the working directory), so that
+      studies of other arms or parameterizations (config/panda.yaml, config/iiwa.yaml) sit
+      beside the default one.
+    type: string
+    pattern: "^[A-Za-z0-9_.][A-Za-z0-9_./-]*$"
+    default: results
   robot:
     description: The arm mounted twice (element (i) of the paper).
     type: object
@@ -384,48 +392,37 @@ properties:
             minimum: 0
             default: 0
   design:
-    description: The design variable rho = (x, y, z, pitch, camber) and its discretized space.
+    description: >
+      What a design is (its parameterization), where the optimizers search (the discretized
+      space over its fields) and the expert's design E.
     type: object
     additionalProperties: false
     default: {}
     properties:
+      parameterization:
+        description: >
+          dual_arm = the paper's two mirrored arms, rho = (x, y, z [m], pitch_deg, camber_deg);
+          table = one arm on a table tilted towards the canopy, rho = (x, y, z [m], tilt_deg),
+          reaching the peppers P (smmdesign.design).
+        enum: [dual_arm, table]
+        default: dual_arm
       space:
-        description: Search grid per design variable; step must divide max - min.
+        description: >
+          Search grid per design field {min, max, step}; step must divide max - min. A field
+          left out takes the parameterization's default grid (dual_arm: the paper's table x
+          [-0.05, 0.70] / 0.025, y [0.20, 0.50] / 0.025, z [0.20, 1.00] / 0.025, pitch_deg and
+          camber_deg [-90, 90] / 5); a field the parameterization does not have is an error.
         type: object
-        additionalProperties: false
+        additionalProperties: {$ref: "#/$defs/axis_range"}
         default: {}
-        properties:
-          x:
-            description: Forward offset of the shoulders [m].
-            $ref: "#/$defs/axis_range"
-            default: {min: -0.05, max: 0.70, step: 0.025}
-          y:
-            description: Half shoulder width [m].
-            $ref: "#/$defs/axis_range"
-            default: {min: 0.20, max: 0.50, step: 0.025}
-          z:
-            description: Shoulder height [m].
-            $ref: "#/$defs/axis_range"
-            default: {min: 0.20, max: 1.00, step: 0.025}
-          pitch_deg:
-            description: Pitch theta, rotation about y [deg].
-            $ref: "#/$defs/axis_range"
-            default: {min: -90.0, max: 90.0, step: 5.0}
-          camber_deg:
-            description: Mirrored camber xi [deg].
-            $ref: "#/$defs/axis_range"
-            default: {min: -90.0, max: 90.0, step: 5.0}
       expert:
-        description: The human expert's design E.
+        description: >
+          The human expert's design E, one number per design field ([m] or [deg]); empty = the
+          parameterization's default (dual_arm: the paper's x 0.175, y 0.35, z 0.4, pitch 0,
+          camber 0).
         type: object
-        additionalProperties: false
+        additionalProperties: {type: number}
         default: {}
-        properties:
-          x: {type: number, default: 0.175, description: "[m]"}
-          y: {type: number, default: 0.35, description: "[m]"}
-          z: {type: number, default: 0.4, description: "[m]"}
-          pitch_deg: {type: number, default: 0.0, description: "[deg]"}
-          camber_deg: {type: number, default: 0.0, description: "[deg]"}
   optimizer:
     description: Particle swarm optimization over the grid (element (iv)).
     type: object
@@ -694,17 +691,13 @@ properties:
     properties:
       step:
         description: >
-          Step of the swept sub-grid per design field, a multiple of design.space's step that
-          divides its range (the design-space step itself sweeps the whole grid).
+          Step of the swept sub-grid per design field ([m] or [deg]), a multiple of
+          design.space's step that divides its range (the design-space step itself sweeps the
+          whole grid); every field of the parameterization needs one. The default is for the
+          dual_arm fields.
         type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          x: {type: number, exclusiveMinimum: 0, default: 0.15, description: "[m]"}
-          y: {type: number, exclusiveMinimum: 0, default: 0.1, description: "[m]"}
-          z: {type: number, exclusiveMinimum: 0, default: 0.2, description: "[m]"}
-          pitch_deg: {type: number, exclusiveMinimum: 0, default: 45.0, description: "[deg]"}
-          camber_deg: {type: number, exclusiveMinimum: 0, default: 45.0, description: "[deg]"}
+        additionalProperties: {type: number, exclusiveMinimum: 0}
+        default: {x: 0.15, y: 0.1, z: 0.2, pitch_deg: 45.0, camber_deg: 45.0}
       shards:
         description: Number of shard jobs the sweep is split into (>= 1).
         type: integer
@@ -718,6 +711,12 @@ properties:
     additionalProperties: false
     default: {}
     properties:
+      enabled:
+        description: >
+          Run the fidelity study. It scores the paper's xArm7 dual-arm designs: turn it off for
+          another arm or parameterization.
+        type: boolean
+        default: true
       paper_designs:
         description: >
           The paper's Table-1 designs with the paper's values beside them: train (MD, SR) and

@@ -31,16 +31,22 @@ _SAMPLE_FIELDS = ("q", "target", "branch", "component", "stage", "within_limits"
 
 
 def write_smm_cache(path: str | Path, evaluation: Any, rho: np.ndarray, settings: Any,
-                    robot: Any, pepper_arm: int = 0) -> None:
-    """Write a DesignEvaluation made with record=True (or an infeasible one) atomically."""
-    from smmdesign.design import DESIGN_FIELDS
+                    robot: Any, parameterization: Any = None) -> None:
+    """Write a DesignEvaluation made with record=True (or an infeasible one) atomically.
 
+    One group `arm{k}` per arm of the design's parameterization (None: the paper's dual-arm
+    mount), with the target it reaches in its `reaches` attr.
+    """
+    from smmdesign.design import DualArmMount
+
+    param = parameterization if parameterization is not None else DualArmMount()
     ev = evaluation
     with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
         f.attrs.update({
             "kind": KIND, "schema_version": SCHEMA_VERSION,
             "package_version": smmdesign.__version__,
-            "design": np.asarray(rho, dtype=float), "design_fields": list(DESIGN_FIELDS),
+            "design": np.asarray(rho, dtype=float), "design_fields": list(param.fields),
+            "parameterization": param.name, "n_arms": int(len(ev.arm_targets)),
             "step_deg": float(settings.step_deg), "max_gap_rad": float(settings.max_gap_rad),
             "robot_model_hash": robot.model_hash, "tool_offset": robot.tool_offset,
             "n_targets": int(ev.n_targets), "success_rate": float(ev.success_rate),
@@ -49,9 +55,9 @@ def write_smm_cache(path: str | Path, evaluation: Any, rho: np.ndarray, settings
         pairs = f.create_group("pairs")
         pairs["md"], pairs["m"] = ev.pair_md, ev.pair_m
         pairs["success"] = np.asarray(ev.reachable, bool).all(axis=1)
-        for arm in range(2):
+        for arm, reaches in enumerate(ev.arm_targets):
             g = f.create_group(f"arm{arm}")
-            g.attrs["reaches"] = "P" if arm == pepper_arm else "C"
+            g.attrs["reaches"] = reaches
             g["base_in_world"] = ev.base_in_world[arm]
             g["target_md"], g["target_m"] = ev.target_md[:, arm], ev.target_m[:, arm]
             g["target_reachable"] = ev.reachable[:, arm]
@@ -83,7 +89,8 @@ def _sample_arrays(smm: Any) -> dict[str, np.ndarray]:
 
 
 def read_smm_cache(path: str | Path) -> dict[str, Any]:
-    """Read and check an SMM cache; returns {'attrs', 'pairs', 'arm0', 'arm1'} of numpy arrays."""
+    """Read and check an SMM cache; returns {'attrs', 'pairs', 'arm0', 'arm1', ...} of numpy
+    arrays (one 'arm{k}' per arm)."""
     path = Path(path)
     if not path.is_file():
         raise ArtifactError(f"SMM cache {str(path)!r} does not exist")
@@ -102,7 +109,7 @@ def read_smm_cache(path: str | Path) -> dict[str, Any]:
         if not bool(attrs.get("complete", False)):
             raise ArtifactError(f"SMM cache {str(path)!r} is incomplete (interrupted write)")
         out: dict[str, Any] = {"attrs": attrs, "pairs": {k: v[()] for k, v in f["pairs"].items()}}
-        for arm in ("arm0", "arm1"):
+        for arm in sorted(k for k in f if k.startswith("arm")):
             g = f[arm]
             out[arm] = {k: v[()] for k, v in g.items()} | {"attrs": dict(g.attrs)}
             bad = [k for k in ("q", "mu", "arc_weight") if not np.all(np.isfinite(out[arm][k]))]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import time
 
-from smmdesign.design import SearchSpace, read_design_json, write_design_json
+from smmdesign.design import DesignSettings, read_design_json, write_design_json
 from smmdesign.environment import Environment
 from smmdesign.errors import ConfigError
 from smmdesign.metric.pairing import MetricSettings
@@ -16,11 +16,11 @@ from smmdesign.study.common import PathLike, read_targets
 from smmdesign.study.rule_log import log
 
 
-def baseline(robot: RobotSettings, environment: Environment, space: SearchSpace,
+def baseline(robot: RobotSettings, environment: Environment, design_settings: DesignSettings,
              settings: BaselineSettings, task_metric: MetricSettings, taskset: PathLike,
              output: PathLike, threads: int = 1, method: str = "B",
              pso_design: PathLike | None = None) -> None:
-    """Random-restart local search of the MMC design score within `space`'s box.
+    """Random-restart local search of the MMC design score within the search space's box.
 
     Args:
         method: Name written into the design JSON (B: `baseline.budget`; B-t: equal time).
@@ -35,17 +35,19 @@ def baseline(robot: RobotSettings, environment: Environment, space: SearchSpace,
     if budget.kind == "seconds" and budget.value is None:
         raise ConfigError("config field 'baseline.budget.value': null with kind seconds means "
                           "the PSO run's time, but no PSO design was given")
-    lower, upper = space.bounds
+    param = design_settings.parameterization
+    lower, upper = design_settings.space.bounds
     start = time.perf_counter()
     result = baseline_search(MMCObjective(robot, environment, settings.controller, P, C,
-                                          task_metric.assignment),
+                                          task_metric.assignment, param),
                              lower, upper, restarts=settings.restarts, seed=settings.seed,
                              max_evals_per_restart=settings.max_evals_per_restart,
                              method=settings.method, threads=threads, budget=budget)
     seconds = time.perf_counter() - start
     final = mmc_design_score(robot.load(), result.rho, P, C, environment, settings.controller,
-                             assignment=task_metric.assignment)
+                             assignment=task_metric.assignment, parameterization=param)
     write_design_json(output, method, result.rho, result.objective, result.evaluations, seconds,
+                      param,
                       mmc_success_rate=final.success_rate, search_method=settings.method,
                       budget_kind=budget.kind, budget_value=budget.value,
                       objective_metric="MMC: sum over pairs of min(mu) at the final configurations")

@@ -27,17 +27,19 @@ def evaluate(robot: RobotSettings, environment: Environment, smm_settings: SmmSe
     The summary holds the metrics, per-pair values and the best configuration of each arm per
     pair (used by the render rule).
     """
-    rho = read_design_json(design)["rho"]
+    d = read_design_json(design)
+    rho, param = d["rho"], d["parameterization"]
     P, C = read_targets(taskset)
     model = robot.load()
     start = time.perf_counter()
     ev = evaluate_design(model, rho, P, C, environment, smm_settings, record=True,
-                         metric=task_metric, tools=robot.tools)
-    write_smm_cache(smm, ev, rho, smm_settings, model, pepper_arm=task_metric.pepper_arm)
+                         metric=task_metric, tools=robot.tools, parameterization=param)
+    write_smm_cache(smm, ev, rho, smm_settings, model, param)
     best_q = np.asarray(ev.best_q, dtype=float)
     data = {"method": method, "taskset": taskset_name, "split": split_of(taskset_name),
             "n_targets": int(ev.n_targets), "shoulders_feasible": bool(ev.shoulders_feasible),
             **evaluation_numbers(ev), "rho": rho.tolist(),
+            "parameterization": param.name, "arm_targets": list(ev.arm_targets),
             # without the arm-arm check (the paper's per-arm model), and the compatible share
             "success_rate_per_arm": float(ev.success_rate if ev.paper_success_rate is None
                                           else ev.paper_success_rate),

@@ -8,7 +8,7 @@ from collections.abc import Sequence
 import numpy as np
 
 import smmdesign
-from smmdesign.design import DESIGN_FIELDS, SearchSpace, read_design_json
+from smmdesign.design import DesignSettings, read_design_json
 from smmdesign.environment import Environment
 from smmdesign.io import atomic_path, to_plain
 from smmdesign.metric.task_metric import MetricSettings, SmmSettings
@@ -29,25 +29,30 @@ OBJECTIVES = {"MD": "md", "M": "m", "SR-MD": "sr_md"}  # optimizer metric -> lan
 
 
 def landscape_shard(robot: RobotSettings, environment: Environment, smm: SmmSettings,
-                    task_metric: MetricSettings, space: SearchSpace, settings: LandscapeSettings,
+                    task_metric: MetricSettings, design_settings: DesignSettings,
+                    settings: LandscapeSettings,
                     shard: int, taskset: PathLike, output: PathLike) -> None:
     """Score shard `shard` of the sub-grid on the task set -> results/landscape/shards/."""
     P, C = read_targets(taskset)
+    space, param = design_settings.space, design_settings.parameterization
     designs = settings.shard_designs(space, shard)
-    objective = DesignObjective(robot, environment, smm, "MD", P, C, task_metric)
+    objective = DesignObjective(robot, environment, smm, "MD", P, C, task_metric, param)
     values = sweep_shard(objective, designs)
     meta = {"targets": array_hash(P, C), "smm": to_plain(smm),
             "environment": to_plain(environment), "task_metric": to_plain(task_metric),
-            "code": scoring_code_hash(), "package_version": smmdesign.__version__}
-    write_landscape(output, space, settings.step, designs, values, meta,
+            "parameterization": param.name, "code": scoring_code_hash(),
+            "package_version": smmdesign.__version__}
+    write_landscape(output, space, settings.step_for(space).tolist(), designs, values, meta,
                     n_designs=settings.subgrid(space).n_points, shard=shard,
                     n_shards=settings.shards)
     log.info("landscape shard %d/%d: %d designs, best MD %.5f", shard, settings.shards,
              len(designs), float(values["md"].max()) if len(designs) else float("nan"))
 
 
-def landscape(shards: Sequence[PathLike], space: SearchSpace, output: PathLike) -> None:
+def landscape(shards: Sequence[PathLike], design_settings: DesignSettings,
+              output: PathLike) -> None:
     """The shards merged into one file in sweep order -> results/landscape/landscape.h5."""
+    space = design_settings.space
     merged = merge_shards(shards)
     attrs = merged["attrs"]
     write_landscape(output, space, json.loads(attrs["step_json"]), merged["rho"], merged,
@@ -84,12 +89,12 @@ def landscape_figure(robot: RobotSettings, environment: Environment, smm: SmmSet
                     f"{gap:+.1f} % |")
     k = int(np.argmax(land["md"]))
     plot_landscape_slices(rho, np.asarray(land["md"]), rho[k], methods,
-                          "MD on the training set", figure)
+                          "MD on the training set", figure, fields=land["fields"])
     n, feasible = len(rho), int(np.sum(land["shoulders_feasible"]))
     text = ["# The design landscape on the training set", "",
             f"{n} designs swept ({feasible} with feasible shoulders); best MD "
             f"{float(land['md'][k]):.4f} at ({', '.join(f'{v:g}' for v in rho[k])}) "
-            f"[{', '.join(DESIGN_FIELDS)}], best success rate "
+            f"[{', '.join(land['fields'])}], best success rate "
             f"{100 * float(np.max(land['success_rate'])):.0f} %.", "",
             "Each method's design against the best design of the swept grid, on the objective "
             "it maximised (E and the baselines: MD; the -E designs: their criterion on the "

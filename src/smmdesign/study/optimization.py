@@ -6,7 +6,7 @@ from collections.abc import Mapping
 from typing import Any
 
 import smmdesign
-from smmdesign.design import SearchSpace, write_design_json
+from smmdesign.design import DesignSettings, write_design_json
 from smmdesign.environment import Environment
 from smmdesign.io import atomic_path, to_plain
 from smmdesign.metric.task_metric import MetricSettings, SmmSettings
@@ -19,20 +19,22 @@ from smmdesign.study.rule_log import log
 
 
 def optimize(robot: RobotSettings, environment: Environment, smm: SmmSettings,
-             task_metric: MetricSettings, space: SearchSpace, pso: PsoSettings, metric: str,
+             task_metric: MetricSettings, design_settings: DesignSettings, pso: PsoSettings,
+             metric: str,
              taskset: PathLike, design: PathLike, history: PathLike, cache: PathLike,
              threads: int = 1, extra: Mapping[str, Any] | None = None) -> None:
-    """PSO over the grid of `space` maximising the objective of `metric` on the task set.
+    """PSO over the design grid maximising the objective of `metric` on the task set.
 
     Writes the design JSON (plus the `extra` keys, e.g. a study run's budget and seed) and the
     per-iteration history CSV; `cache` is the persistent design cache shared by every run of
     this metric (not a Snakemake output, so that a rerun after a kill keeps it).
     """
     P, C = read_targets(taskset)
-    objective = DesignObjective(robot, environment, smm, metric, P, C, task_metric)
+    param, space = design_settings.parameterization, design_settings.space
+    objective = DesignObjective(robot, environment, smm, metric, P, C, task_metric, param)
     meta = {"metric": metric, "targets": array_hash(P, C), "robot": robot.load().model_hash,
             "smm": to_plain(smm), "environment": to_plain(environment),
-            "task_metric": to_plain(task_metric),
+            "task_metric": to_plain(task_metric), "parameterization": param.name,
             "package_version": smmdesign.__version__, "code": scoring_code_hash()}
     memo = DesignCache(cache, space, meta, on_mismatch="fresh")
     log.info("PSO %s: %d particles x %d iterations, %d threads, cache %s", metric,
@@ -52,7 +54,7 @@ def optimize(robot: RobotSettings, environment: Environment, smm: SmmSettings,
     # evaluations/seconds: the cost of the run from an empty cache (the same after a resume);
     # what this invocation computed itself is new_evaluations (its wall time is in the log).
     write_design_json(design, metric, result.best_rho, result.best_value,
-                      result.distinct_designs, result.evaluation_seconds, metric=metric,
+                      result.distinct_designs, result.evaluation_seconds, param, metric=metric,
                       new_evaluations=result.evaluations, cache_hits=result.cache_hits,
                       **dict(extra or {}),
                       **{k: rec[k] for k in ("success_rate", "md", "m") if k in rec})

@@ -21,9 +21,10 @@ from smmdesign.robot.settings import RobotSettings
 from smmdesign.study.common import PathLike, read_targets
 from smmdesign.study.rule_log import log
 
-RUN_COLUMNS = ("metric", "budget", "seed", "evaluations", "seconds", "objective",
-               *DESIGN_FIELDS, "train_success_rate", "train_md", "heldout_success_rate",
-               "heldout_md", "heldout_success_rate_sd")
+RUN_HEAD = ("metric", "budget", "seed", "evaluations", "seconds", "objective")
+RUN_TAIL = ("train_success_rate", "train_md", "heldout_success_rate", "heldout_md",
+            "heldout_success_rate_sd")
+RUN_COLUMNS = (*RUN_HEAD, *DESIGN_FIELDS, *RUN_TAIL)  # with the paper's design fields
 
 
 def runs(robot: RobotSettings, environment: Environment, smm: SmmSettings,
@@ -38,27 +39,30 @@ def runs(robot: RobotSettings, environment: Environment, smm: SmmSettings,
     sets = {"train": read_targets(train), **{str(p): read_targets(p) for p in heldout}}
     scores: dict[tuple[float, ...], dict[str, tuple[float, float]]] = {}
     rows = []
+    fields: tuple[str, ...] = DESIGN_FIELDS
     for path in designs:
         d = read_design_json(path)
+        fields = d["parameterization"].fields
         key = tuple(np.round(d["rho"], 9))
         if key not in scores:
             scores[key] = {}
             for name, (P, C) in sets.items():
                 ev = evaluate_design(model, d["rho"], P, C, environment, smm,
-                                     metric=task_metric, tools=robot.tools)
+                                     metric=task_metric, tools=robot.tools,
+                                     parameterization=d["parameterization"])
                 scores[key][name] = (float(ev.success_rate), float(ev.md))
         held = np.array([scores[key][str(p)] for p in heldout]).reshape(-1, 2)
         rows.append({"metric": d["metric"], "budget": d["budget"], "seed": int(d["seed"]),
                      "evaluations": int(d["evaluations"]), "seconds": float(d["seconds"]),
                      "objective": float(d["objective"]),
-                     **{k: float(v) for k, v in zip(DESIGN_FIELDS, d["rho"], strict=True)},
+                     **{k: float(v) for k, v in zip(fields, d["rho"], strict=True)},
                      "train_success_rate": scores[key]["train"][0],
                      "train_md": scores[key]["train"][1],
                      "heldout_success_rate": float(held[:, 0].mean()),
                      "heldout_md": float(held[:, 1].mean()),
                      "heldout_success_rate_sd": float(held[:, 0].std(ddof=1))
                      if len(held) > 1 else float("nan")})
-    frame = pd.DataFrame(rows, columns=list(RUN_COLUMNS))
+    frame = pd.DataFrame(rows, columns=[*RUN_HEAD, *fields, *RUN_TAIL])
     with atomic_path(csv) as tmp:
         frame.to_csv(tmp, index=False, float_format="%.10g")
     log.info("runs: %d PSO runs, %d distinct designs -> %s", len(frame), len(scores), csv)
@@ -85,12 +89,13 @@ def method_scores(robot: RobotSettings, environment: Environment, smm: SmmSettin
     """The methods' designs scored on the training set in the given model: method, the design
     fields, success_rate, md, m (the optimizer study's model may differ from the designs')."""
     P, C = read_targets(train)
-    objective = DesignObjective(robot, environment, smm, "MD", P, C, task_metric)
     rows = []
     for path in designs:
         d = read_design_json(path)
-        numbers = objective(d["rho"])
-        rows.append({"method": d["method"], **dict(zip(DESIGN_FIELDS, d["rho"], strict=True)),
+        param = d["parameterization"]
+        numbers = DesignObjective(robot, environment, smm, "MD", P, C, task_metric,
+                                  param)(d["rho"])
+        rows.append({"method": d["method"], **dict(zip(param.fields, d["rho"], strict=True)),
                      **{k: numbers[k] for k in ("success_rate", "md", "m")}})
     return pd.DataFrame(rows)
 
@@ -108,12 +113,13 @@ def pareto(robot: RobotSettings, environment: Environment, smm: SmmSettings,
             records = cache_records(path)
             tables.append(records.assign(source=Path(path).stem.removesuffix("_cache")))
     land = read_landscape(landscape)
-    tables.append(pd.DataFrame({**{k: land["rho"][:, j] for j, k in enumerate(DESIGN_FIELDS)},
+    fields = list(land["fields"])
+    tables.append(pd.DataFrame({**{k: land["rho"][:, j] for j, k in enumerate(fields)},
                                 "success_rate": land["success_rate"], "md": land["md"],
                                 "m": land["m"], "source": "landscape"}))
     frame = pd.concat(tables, ignore_index=True)
-    frame = frame.drop_duplicates(subset=list(DESIGN_FIELDS)).reset_index(drop=True)
-    frame = pareto_frame(frame[[*DESIGN_FIELDS, "success_rate", "md", "m", "source"]])
+    frame = frame.drop_duplicates(subset=fields).reset_index(drop=True)
+    frame = pareto_frame(frame[[*fields, "success_rate", "md", "m", "source"]])
     with atomic_path(csv) as tmp:
         frame.to_csv(tmp, index=False, float_format="%.10g")
     plot_pareto(frame, method_scores(robot, environment, smm, task_metric, designs, train),

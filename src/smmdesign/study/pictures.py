@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from smmdesign.design import base_poses, read_design_json
+from smmdesign.design import read_design_json
 from smmdesign.environment import Box, Environment, Ridge
 from smmdesign.environment.transforms import quaternion_xyzw
 from smmdesign.render import RidgeGeometry, SceneObstacle
@@ -26,16 +26,17 @@ from smmdesign.study.rule_log import log
 
 def render(robot: RobotSettings, environment: Environment, settings: RenderSettings,
            design: PathLike, taskset: PathLike, summary: PathLike, output: PathLike) -> None:
-    """Both arms of the design in their configurations of the pair `pick_pair` chooses:
+    """The design's arms in their configurations of the pair `pick_pair` chooses:
     a three-quarter view with a top view inset (results/figures/designs/{method}.png)."""
-    rho = read_design_json(design)["rho"]
+    d = read_design_json(design)
+    bases = d["parameterization"].base_poses(d["rho"])
     P, C = read_targets(taskset)
     info = json.loads(Path(summary).read_text())
     pair = pick_pair(info)
     q = np.array([[np.nan] * 7 if v is None else v for v in info["best_q"][pair]], float)
     obstacles = tuple(_scene_box(o) for o in environment.obstacles
                       if isinstance(o, Box))  # half-spaces: not drawn
-    scene = design_scene(np.stack(base_poses(rho)), q, P, C, pair,
+    scene = design_scene(bases, q, P, C, pair,
                          ridge_geometry(environment.ridge), environment.ground, obstacles,
                          robot.tool_offset)
     write_design_render(output, scene, settings.width, settings.height, urdf=robot.urdf,
@@ -96,7 +97,8 @@ def _triple(v: Any) -> tuple[float, float, float]:
 
 def pick_pair(summary: Mapping[str, Any]) -> int:
     """The pair to draw: the reachable pair with the highest MD, else pair 0."""
-    reachable = np.asarray(summary["reachable"], bool).reshape(-1, 2).all(axis=1)
+    n_arms = len(summary.get("arm_targets", ("P", "C")))
+    reachable = np.asarray(summary["reachable"], bool).reshape(-1, n_arms).all(axis=1)
     if not reachable.any():
         return 0
     md = np.where(reachable, np.asarray(summary["pair_md"], float), -np.inf)

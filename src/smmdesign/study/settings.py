@@ -10,9 +10,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
-
-from smmdesign.design import SearchSpace, rho_from_dict
+from smmdesign.design import DesignSettings, SearchSpace
 from smmdesign.environment import Environment
 from smmdesign.metric.task_metric import MetricSettings, SmmSettings
 from smmdesign.optimize.baseline_settings import BaselineSettings
@@ -31,8 +29,7 @@ class StudySettings:
     tasks: TaskSettings
     smm: SmmSettings
     task_metric: MetricSettings
-    space: SearchSpace
-    expert: np.ndarray
+    design: DesignSettings
     pso: PsoSettings
     baseline: BaselineSettings
     render: RenderSettings
@@ -45,8 +42,12 @@ class StudySettings:
                    tasks=TaskSettings.from_config(config["tasks"]),
                    smm=SmmSettings.from_config(config["smm"]),
                    task_metric=MetricSettings.from_config(config["metric"]),
-                   space=SearchSpace.from_config(config["design"]["space"]),
-                   expert=rho_from_dict(config["design"]["expert"]),
+                   design=DesignSettings.from_config(config["design"]),
                    pso=PsoSettings.from_config(config["optimizer"]["pso"]),
                    baseline=BaselineSettings.from_config(config["baseline"]),
                    render=RenderSettings.from_config(config["render"]))
+
+    @property
+    def space(self) -> SearchSpace:
+        """The design search space."""
+        return self.design.space
