@@ -100,7 +100,9 @@ study:                            # the optimizer study: one PSO run per (metric
   seeds: [0, 1, 2, 3, 4]          # swarm seeds
 
 landscape:                        # grid sweep of a sub-grid of design.space, in shards
-  step: {x: 0.15, y: 0.1, z: 0.2, pitch_deg: 45.0, camber_deg: 45.0}  # multiples of the grid
+  step: {}                        # sub-grid step per field, multiples of the grid; {} = the
+                                  #   parameterization's, for dual_arm x 0.15, y 0.1, z 0.2 [m],
+                                  #   pitch 45, camber 45 [deg]
   shards: 8                       # jobs; config/landscape_full.yaml sweeps the whole grid
 
 baseline:                         # B: Haviland & Corke (2020) controller inside a local search

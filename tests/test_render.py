@@ -198,7 +198,9 @@ def test_designs_panel_composes_pictures_with_captions(tmp_path: Path) -> None:
 
     for name, colour in (("A", 0.2), ("B", 0.8)):
         mpimg.imsave(tmp_path / f"{name}.png", np.full((30, 40, 3), colour))
-    rhos = {"A": [0.3, 0.2, 0.5, 90, 25], "B": [0.175, 0.35, 0.4, 0, 0]}
+    fields = ("x", "y", "z", "pitch_deg", "camber_deg")
+    rhos = {"A": dict(zip(fields, [0.3, 0.2, 0.5, 90, 25], strict=True)),
+            "B": dict(zip(fields, [0.175, 0.35, 0.4, 0, 0], strict=True))}
     scores = {"A": {"success_rate": 0.95, "md": 0.0391, "m": 0.035}}
     write_designs_panel(tmp_path / "panel.png", {m: tmp_path / f"{m}.png" for m in "AB"}, rhos,
                         scores)
@@ -206,7 +208,9 @@ def test_designs_panel_composes_pictures_with_captions(tmp_path: Path) -> None:
     assert img.shape[1] > 1.5 * img.shape[0]  # side by side
     text = panel_caption("A", rhos["A"], scores["A"])
     assert "x=0.300 m" in text and "pitch=90°" in text and "SR 95 %" in text
-    assert "MD 0.0391" in text
+    assert "MD 0.0391" in text and "camber=25°" in text
+    table = panel_caption("T", {"x": 0.3, "y": 0.0, "z": 0.3, "tilt_deg": 15.0}, {})
+    assert table == "T\nx=0.300 m  y=0.000 m  z=0.300 m\ntilt=15°"
     with pytest.raises(ConfigError, match="rho"):
         write_designs_panel(tmp_path / "p.png", {"C": tmp_path / "A.png"}, rhos, scores)
 

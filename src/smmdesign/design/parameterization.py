@@ -132,6 +132,8 @@ class Parameterization(ABC):
         targets: Which target of a pair ("P" or "C") each arm reaches, one entry per arm.
         default_space: {field: {min, max, step}}, the grid when `design.space` omits a field.
         default_expert: {field: value}, the expert design E when `design.expert` is omitted.
+        default_landscape_step: {field: step}, the landscape's sub-grid when `landscape.step`
+            omits a field.
     """
 
     name: ClassVar[str]
@@ -140,6 +142,7 @@ class Parameterization(ABC):
     targets: ClassVar[tuple[str, ...]]
     default_space: ClassVar[Mapping[str, Mapping[str, float]]]
     default_expert: ClassVar[Mapping[str, float]]
+    default_landscape_step: ClassVar[Mapping[str, float]]
 
     @property
     def n_arms(self) -> int:
@@ -193,6 +196,8 @@ class DualArmMount(Parameterization):
     }  # the paper's search-space table
     default_expert: ClassVar[Mapping[str, float]] = {
         "x": 0.175, "y": 0.35, "z": 0.4, "pitch_deg": 0.0, "camber_deg": 0.0}
+    default_landscape_step: ClassVar[Mapping[str, float]] = {
+        "x": 0.15, "y": 0.1, "z": 0.2, "pitch_deg": 45.0, "camber_deg": 45.0}  # 3000 designs
 
     def base_poses(self, rho: np.ndarray) -> np.ndarray:
         """(B0, B1) stacked, (..., 5) -> (..., 2, 4, 4) (module docstring)."""

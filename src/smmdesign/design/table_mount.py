@@ -36,6 +36,8 @@ class TableMount(Parameterization):
     }
     default_expert: ClassVar[Mapping[str, float]] = {
         "x": 0.3, "y": 0.0, "z": 0.3, "tilt_deg": 0.0}  # upright, 0.4 m before the canopy
+    default_landscape_step: ClassVar[Mapping[str, float]] = {
+        "x": 0.1, "y": 0.15, "z": 0.2, "tilt_deg": 30.0}  # 8 x 5 x 5 x 5 = 1000 designs
 
     def base_poses(self, rho: np.ndarray) -> np.ndarray:
         """(..., 4) -> (..., 1, 4, 4)."""

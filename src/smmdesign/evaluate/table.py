@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import pandas as pd
@@ -50,19 +50,27 @@ def _num(value: float, fmt: str) -> str:
     return "–" if pd.isna(value) else format(value, fmt)
 
 
-def _rho_text(rho: Mapping[str, float]) -> str:
-    """The design's values in its own field order (the paper's order for its fields)."""
-    keys = DESIGN_FIELDS if set(rho) == set(DESIGN_FIELDS) else tuple(rho)
-    return "(" + ", ".join(f"{float(rho[k]):g}" for k in keys) + ")"
+def _rho_text(rho: Mapping[str, float], fields: Sequence[str]) -> str:
+    return "(" + ", ".join(f"{float(rho[k]):g}" for k in fields) + ")"
 
 
-def paper_table(metrics: pd.DataFrame, designs: Mapping[str, Mapping[str, float]]) -> str:
+def _units_text(fields: Sequence[str]) -> str:
+    lengths = [f for f in fields if not f.endswith("_deg")]
+    angles = [f.removesuffix("_deg") for f in fields if f.endswith("_deg")]
+    parts = [f"{', '.join(lengths)} [m]" if lengths else "",
+             f"{' and '.join(angles)} [deg]" if angles else ""]
+    return ", ".join(p for p in parts if p)
+
+
+def paper_table(metrics: pd.DataFrame, designs: Mapping[str, Mapping[str, float]],
+                fields: Sequence[str] = DESIGN_FIELDS) -> str:
     """Markdown in the layout of the paper's Table 1.
 
     Args:
         metrics: The metrics table (METRIC_COLUMNS).
-        designs: method -> rho mapping {field: value} (the paper's: x, y, z [m], pitch_deg,
-            camber_deg [deg]).
+        designs: method -> rho mapping {field: value}.
+        fields: The design fields in the parameterization's order (the paper's: x, y, z [m],
+            pitch_deg, camber_deg [deg]).
 
     Returns:
         A Markdown table: method, rho*, (MD, SR) on the training set, (MD*, SR*) averaged over
@@ -70,13 +78,14 @@ def paper_table(metrics: pd.DataFrame, designs: Mapping[str, Mapping[str, float]
     """
     summary = summarize(metrics)
     n_held = int(summary["n_heldout"].max()) if len(summary) else 0
+    names = ", ".join(f.removesuffix("_deg") for f in fields)
     lines = [
-        "| Method | Optimal solution ρ* (x, y, z, pitch, camber) | (MD, SR) | (MD*, SR*) "
+        f"| Method | Optimal solution ρ* ({names}) | (MD, SR) | (MD*, SR*) "
         "| std (MD*, SR*) | generalization gap (MD, SR) | SR, SR* per arm |",
         "|---|---|---|---|---|---|---|",
     ]
     for method, row in summary.iterrows():
-        rho = _rho_text(designs[method]) if method in designs else "–"
+        rho = _rho_text(designs[method], fields) if method in designs else "–"
         lines.append(
             f"| {method} | {rho} | ({_num(row.md_train, '.4f')}, "
             f"{_num(100 * row.sr_train, '.1f')}) | ({_num(row.md_heldout, '.4f')}, "
@@ -92,8 +101,7 @@ def paper_table(metrics: pd.DataFrame, designs: Mapping[str, Mapping[str, float]
         "of configurations); SR: success rate [%] (both targets of a pair "
         f"reachable). Starred: mean over the {n_held} held-out task sets. Generalization gap: "
         "train − held-out mean. SR per arm: the success rate without the arm–arm check (each "
-        "arm alone reaches its target, with its tool). ρ*: x, y, z [m], pitch and camber "
-        "[deg].",
+        f"arm alone reaches its target, with its tool). ρ*: {_units_text(fields)}.",
     ]
     return "\n".join(lines) + "\n"
 

@@ -62,6 +62,12 @@ class LandscapeSettings:
         return cls(step=tuple((str(k), float(v)) for k, v in step.items()),
                    shards=int(section.get("shards", 8)))
 
+    def resolved(self, defaults: Mapping[str, float]) -> LandscapeSettings:
+        """These settings with the steps of `defaults` (a parameterization's
+        default_landscape_step) for the fields they leave out."""
+        steps = {**{str(k): float(v) for k, v in defaults.items()}, **dict(self.step)}
+        return LandscapeSettings(step=tuple(steps.items()), shards=self.shards)
+
     def step_for(self, space: SearchSpace) -> np.ndarray:
         """The steps (d,) in the order of `space.fields`.
 

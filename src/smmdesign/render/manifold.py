@@ -178,18 +178,20 @@ def write_smm_figure(output: str | Path, cache_path: str | Path, pair: int | Non
 
 def ghost_scene_arrays(cache: Mapping[str, Any], pair: int, arm: int = 0,
                        n: int = 10) -> dict[str, np.ndarray]:
-    """What a ghost render needs from the cache: base poses (2, 4, 4), each arm's best
-    configuration in U (2, 7) (NaN if none), and up to n ghost configurations of `arm` spread
-    over its U (G, 7) with their μ (G,)."""
-    q = np.full((2, 7), np.nan)
-    for a in (0, 1):
+    """What a ghost render needs from the cache: base poses (n_arms, 4, 4), each arm's best
+    configuration in U (n_arms, 7) (NaN if none), and up to n ghost configurations of `arm`
+    spread over its U (G, 7) with their μ (G,)."""
+    n_arms = len(arm_groups(cache))
+    q = np.full((n_arms, 7), np.nan)
+    for a in range(n_arms):
         man = arm_manifold(cache, a, pair)
         if man["feasible"].any():
             q[a] = man["q"][np.flatnonzero(man["feasible"])[np.argmax(man["mu"][man["feasible"]])]]
         if a == arm:
             picks = spread_configurations(man, n)
             ghosts, ghost_mu = man["q"][picks], man["mu"][picks]
-    bases = np.stack([np.asarray(cache[f"arm{a}"]["base_in_world"], float) for a in (0, 1)])
+    bases = np.stack([np.asarray(cache[f"arm{a}"]["base_in_world"], float)
+                      for a in range(n_arms)])
     return {"base_in_world": bases, "q": q, "ghost_q": ghosts, "ghost_mu": ghost_mu}
 
 

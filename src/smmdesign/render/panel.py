@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
@@ -10,15 +10,21 @@ import numpy as np
 from smmdesign.errors import ConfigError
 from smmdesign.io import atomic_path
 
-RHO_LABEL = "x={:.3f} m  y={:.3f} m  z={:.3f} m\npitch={:.0f}°  camber={:.0f}°"
+
+def rho_label(rho: Mapping[str, float]) -> str:
+    """ρ as text, lengths then angles (fields ending in _deg): 'x=0.300 m  y=...\npitch=90°'."""
+    lengths = [f"{k}={float(v):.3f} m" for k, v in rho.items() if not k.endswith("_deg")]
+    angles = [f"{k.removesuffix('_deg')}={float(v):.0f}°" for k, v in rho.items()
+              if k.endswith("_deg")]
+    return "\n".join(part for part in ("  ".join(lengths), "  ".join(angles)) if part)
 
 
-def panel_caption(method: str, rho: Sequence[float], scores: Mapping[str, float]) -> str:
-    """Title of one design's panel: method, ρ (metres, degrees) and SR / MD / M."""
-    rho = [float(v) for v in rho]
-    if len(rho) != 5:
-        raise ConfigError(f"design {method!r}: rho must have 5 values, got {len(rho)}")
-    text = f"{method}\n" + RHO_LABEL.format(*rho)
+def panel_caption(method: str, rho: Mapping[str, float], scores: Mapping[str, float]) -> str:
+    """Title of one design's panel: method, ρ {field: value} (metres, degrees), SR / MD / M."""
+    if not isinstance(rho, Mapping) or not rho:
+        raise ConfigError(f"design {method!r}: rho must be a non-empty mapping of its fields, "
+                          f"got {rho!r}")
+    text = f"{method}\n" + rho_label(rho)
     parts = []
     if "success_rate" in scores:
         parts.append(f"SR {100 * float(scores['success_rate']):.0f} %")
@@ -29,7 +35,7 @@ def panel_caption(method: str, rho: Sequence[float], scores: Mapping[str, float]
 
 
 def write_designs_panel(output: str | Path, images: Mapping[str, str | Path],
-                        rhos: Mapping[str, Sequence[float]],
+                        rhos: Mapping[str, Mapping[str, float]],
                         scores: Mapping[str, Mapping[str, float]], columns: int = 4,
                         dpi: int = 150) -> None:
     """Compose the designs' pictures into one figure (PNG), like the paper's figure of designs.
@@ -37,7 +43,7 @@ def write_designs_panel(output: str | Path, images: Mapping[str, str | Path],
     Args:
         output: PNG path (written atomically).
         images: Method -> picture (PNG) of that design, in panel order.
-        rhos: Method -> ρ = (x, y, z [m], pitch, camber [deg]).
+        rhos: Method -> ρ {field: value} (e.g. x, y, z [m], pitch_deg, camber_deg).
         scores: Method -> {'success_rate' (0-1), 'md', 'm'} shown under ρ (any subset).
         columns: Panels per row (>= 1).
         dpi: Resolution of the written figure [dots per inch].

@@ -27,7 +27,8 @@ PEPPER_RGBA = (0.95, 0.08, 0.04, 1.0)  # P of the pair drawn (grasp target)
 CUT_RGBA = (1.00, 0.60, 0.00, 1.0)  # C of the pair drawn (peduncle cut point)
 OTHER_PEPPER_RGBA = (0.62, 0.10, 0.07, 1.0)  # the other peppers of the task set
 STEM_RGBA = (0.16, 0.36, 0.10, 1.0)  # peduncle, P to C
-ARM_TINT = ((0.20, 0.40, 0.85, 1.0), (0.85, 0.55, 0.15, 1.0))  # arm 0 blue-ish, arm 1 amber
+ARM_TINT = ((0.20, 0.40, 0.85, 1.0), (0.85, 0.55, 0.15, 1.0),  # arm 0 blue-ish, arm 1 amber
+            (0.35, 0.65, 0.35, 1.0), (0.65, 0.35, 0.65, 1.0))  # arms 2, 3: green, purple
 UNREACHABLE_RGBA = (0.6, 0.6, 0.6, 1.0)  # an arm without a configuration, drawn at q = 0
 DEFAULT_TOOL_OFFSET = (0.0, 0.0, 0.172)  # [m] the xArm Gripper's tool point on the flange
 
@@ -104,11 +105,14 @@ class Scene:
     axes: bool = True
 
     def __post_init__(self) -> None:
-        if np.shape(self.base_in_world) != (2, 4, 4) or np.shape(self.q) != (2, 7):
-            raise ConfigError(f"scene needs base_in_world (2, 4, 4) and q (2, 7), got "
-                              f"{np.shape(self.base_in_world)} and {np.shape(self.q)}")
-        if self.ghost_arm not in (0, 1):
-            raise ConfigError(f"scene ghost_arm must be 0 or 1, got {self.ghost_arm!r}")
+        n = np.shape(self.base_in_world)[0] if np.ndim(self.base_in_world) == 3 else 0
+        if (not 1 <= n <= len(ARM_TINT) or np.shape(self.base_in_world) != (n, 4, 4)
+                or np.shape(self.q) != (n, 7)):
+            raise ConfigError(f"scene needs base_in_world (n, 4, 4) and q (n, 7) for 1 <= n <= "
+                              f"{len(ARM_TINT)} arms, got {np.shape(self.base_in_world)} and "
+                              f"{np.shape(self.q)}")
+        if not 0 <= self.ghost_arm < n:
+            raise ConfigError(f"scene ghost_arm must be 0..{n - 1}, got {self.ghost_arm!r}")
         if self.ghost_q is not None and (np.ndim(self.ghost_q) != 2
                                          or np.shape(self.ghost_q)[1] != 7):
             raise ConfigError(f"scene ghost_q must be (G, 7), got {np.shape(self.ghost_q)}")
@@ -204,10 +208,12 @@ def _add_arm(client: int, urdf: Path, base_in_world: np.ndarray, q: np.ndarray,
 
 
 def _add_frame(client: int, base_in_world: np.ndarray) -> list[int]:
-    """A torso: a bar between the two bases and a post down to the ground (visual only)."""
-    b0, b1 = base_in_world[0, :3, 3], base_in_world[1, :3, 3]
-    bodies = [b for b in [add_rod(client, b0, b1, 0.03, FRAME_RGBA)] if b is not None]
-    mid = 0.5 * (b0 + b1)
+    """A torso: bars joining the bases in turn and a post from their centre down to the ground
+    (visual only; one arm: its post, the table's leg)."""
+    origins = np.asarray(base_in_world, float)[:, :3, 3]
+    bodies = [b for b in (add_rod(client, a, c, 0.03, FRAME_RGBA)
+                          for a, c in zip(origins[:-1], origins[1:], strict=True)) if b is not None]
+    mid = origins.mean(axis=0)
     if mid[2] > 0:
         bodies.append(add_box(client, np.array([mid[0], mid[1], 0.5 * mid[2]]),
                               np.array([0.035, 0.035, 0.5 * mid[2]]), FRAME_RGBA))

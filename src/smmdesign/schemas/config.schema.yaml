@@ -693,11 +693,12 @@ properties:
         description: >
           Step of the swept sub-grid per design field ([m] or [deg]), a multiple of
           design.space's step that divides its range (the design-space step itself sweeps the
-          whole grid); every field of the parameterization needs one. The default is for the
-          dual_arm fields.
+          whole grid). A field left out takes the parameterization's default (dual_arm: x 0.15,
+          y 0.1, z 0.2, pitch_deg 45, camber_deg 45: 3000 designs; table: x 0.1, y 0.15, z 0.2,
+          tilt_deg 30: 1000 designs); a field the parameterization does not have is an error.
         type: object
         additionalProperties: {type: number, exclusiveMinimum: 0}
-        default: {x: 0.15, y: 0.1, z: 0.2, pitch_deg: 45.0, camber_deg: 45.0}
+        default: {}
       shards:
         description: Number of shard jobs the sweep is split into (>= 1).
         type: integer

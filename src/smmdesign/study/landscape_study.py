@@ -35,6 +35,7 @@ def landscape_shard(robot: RobotSettings, environment: Environment, smm: SmmSett
     """Score shard `shard` of the sub-grid on the task set -> results/landscape/shards/."""
     P, C = read_targets(taskset)
     space, param = design_settings.space, design_settings.parameterization
+    settings = settings.resolved(param.default_landscape_step)
     designs = settings.shard_designs(space, shard)
     objective = DesignObjective(robot, environment, smm, "MD", P, C, task_metric, param)
     values = sweep_shard(objective, designs)

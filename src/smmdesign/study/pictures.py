@@ -50,7 +50,7 @@ def designs_panel(designs: Sequence[PathLike], summaries: Sequence[PathLike],
     rhos, scores, pictures = {}, {}, {}
     for design, summary, image in zip(designs, summaries, images, strict=True):
         d = read_design_json(design)
-        rhos[d["method"]] = d["rho"].tolist()
+        rhos[d["method"]] = d["rho_dict"]
         scores[d["method"]] = json.loads(Path(summary).read_text())
         pictures[d["method"]] = image
     write_designs_panel(output, pictures, rhos, scores)

@@ -17,9 +17,10 @@ def metrics(designs: Sequence[PathLike], summaries: Sequence[PathLike], csv: Pat
     """One row per (method, task set) -> `csv`; Table 1 of the paper's layout -> `table`."""
     frame = metrics_frame(json.loads(Path(p).read_text()) for p in summaries)
     write_metrics_csv(frame, csv)
-    rhos = {}
+    rhos, fields = {}, None
     for path in designs:
         d = read_design_json(path)
         rhos[d["method"]] = d["rho_dict"]
-    write_table(table, paper_table(frame, rhos))
+        fields = d["parameterization"].fields
+    write_table(table, paper_table(frame, rhos, *([fields] if fields else [])))
     log.info("metrics: %d rows -> %s, %s", len(frame), csv, table)
