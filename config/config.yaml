@@ -4,8 +4,11 @@
 # Lengths in metres; angles in degrees where the key ends in _deg, else radians.
 
 robot:
-  urdf: null                      # URDF of the arm; null = the package's xArm7 (capsule collisions)
-  tool_offset: [0.0, 0.0, 0.172]  # tool point in the flange frame [m]: xArm Gripper TCP
+  # name: xarm7                   # packaged arm: xarm7 | panda | iiwa7 (URDF + SRDF)
+  urdf: null                      # URDF of a 7-revolute arm (overrides name; <stem>.srdf beside
+  #                               #   it gives the self-collision pairs); null = robot.name
+  tool_offset: [0.0, 0.0, 0.172]  # tool point in the flange frame [m]: xArm Gripper TCP;
+  #                               #   null = the arm's standard gripper TCP (robot.registry)
   # tools:                        # tools with collision capsules (smmdesign.robot.tool);
   #   pepper: default             #   on the arm grasping P: xArm Gripper model (TCP 0.172 m)
   #   peduncle: default           #   on the arm cutting at C: simple cutter (TCP 0.172 m)

@@ -21,7 +21,14 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_config_yaml_equals_schema_defaults() -> None:
-    assert load_config(ROOT / "config/config.yaml") == default_config()
+    from smmdesign.robot import default_tool_offset
+
+    shipped, defaults = load_config(ROOT / "config/config.yaml"), default_config()
+    # config.yaml spells out the xArm7's tool point; the schema's null means the same.
+    assert defaults["robot"]["tool_offset"] is None and defaults["robot"]["name"] == "xarm7"
+    assert shipped["robot"]["tool_offset"] == list(default_tool_offset("xarm7"))
+    defaults["robot"]["tool_offset"] = shipped["robot"]["tool_offset"]
+    assert shipped == defaults
 
 
 def test_paper_defaults() -> None:
@@ -84,9 +91,9 @@ def test_obstacles_accepted_by_the_environment() -> None:
 
 def test_defaults_are_copies() -> None:
     a, b = default_config(), default_config()
-    a["robot"]["tool_offset"][0] = 9.0
-    assert b["robot"]["tool_offset"][0] == 0.0
-    assert default_config()["robot"]["tool_offset"][0] == 0.0
+    a["environment"]["ridge"]["center"][0] = 9.0
+    assert b["environment"]["ridge"]["center"][0] == 1.0
+    assert default_config()["environment"]["ridge"]["center"][0] == 1.0
 
 
 def test_config_hash_changes_with_content() -> None:

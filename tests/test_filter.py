@@ -7,7 +7,6 @@ from smmdesign.environment import Box, HalfSpace
 from smmdesign.robot.reference import PyBulletArm
 from smmdesign.smm.filter import (
     MOVING_LINKS,
-    SELF_COLLISION_PAIRS,
     obstacle_clearance,
     self_collision_clearance,
 )
@@ -23,7 +22,8 @@ def test_self_collision_verdicts_match_pybullet(robot, filter_verdicts):
     mine = self_collision_clearance(robot, robot.link_poses(q))
     err, within, fast, _, mu = filter_verdicts(robot, q)
     with PyBulletArm(robot) as ref:
-        theirs = np.array([ref.self_clearance(x, SELF_COLLISION_PAIRS, distance=1.0) for x in q])
+        pairs = robot.self_collision_pairs
+        theirs = np.array([ref.self_clearance(x, pairs, distance=1.0) for x in q])
     assert np.all(within)
     decided = np.abs(theirs) > TIE
     assert 0.02 < (theirs <= 0).mean() < 0.5  # the sample has both verdicts

@@ -82,13 +82,17 @@ def test_bad_robot_inputs(tmp_path):
         load_xarm7(bad)
 
 
-def test_urdf_without_the_xarm7_structure_is_refused(tmp_path):
+def test_urdf_without_the_xarm7_structure_loads_and_takes_continuation(tmp_path):
+    """The closed-form structure is checked where it is needed (make_generator), not at load."""
     from smmdesign.robot import default_urdf
+    from smmdesign.smm.generate import ContinuationGenerator, make_generator
 
     joint6 = '<origin xyz="0.0 0.0 0.0" rpy="1.5707963267948966 0 0"/>'
     text = default_urdf().read_text()
     assert text.count(joint6) == 1
     bent = tmp_path / "bent.urdf"
     bent.write_text(text.replace(joint6, joint6.replace('xyz="0.0 0.0 0.0"', 'xyz="0.0 0.01 0.0"')))
+    robot = load_xarm7(bent)
+    assert isinstance(make_generator(robot), ContinuationGenerator)
     with pytest.raises(RobotModelError, match="axes 5 and 6 intersect"):
-        load_xarm7(bent)
+        make_generator(robot, method="closed_form")

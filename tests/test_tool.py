@@ -9,7 +9,6 @@ from smmdesign.robot import Tool, ToolSettings, attach_tool, load_xarm7, simple_
 from smmdesign.robot.reference import PyBulletArm
 from smmdesign.smm.filter import (
     MOVING_LINKS,
-    SELF_COLLISION_PAIRS,
     obstacle_clearance,
     self_collision_clearance,
 )
@@ -30,7 +29,8 @@ def test_tool_self_collision_matches_pybullet(gripper_arm, filter_verdicts):
     _, _, fast, _, _ = filter_verdicts(robot, q)
     with PyBulletArm(robot) as ref:
         tool_only = np.array([ref.tool_self_clearance(x, distance=1.0) for x in q])
-        links = np.array([ref.self_clearance(x, SELF_COLLISION_PAIRS, distance=1.0) for x in q])
+        pairs = robot.self_collision_pairs
+        links = np.array([ref.self_clearance(x, pairs, distance=1.0) for x in q])
     theirs = np.minimum(tool_only, links)
     assert 0.02 < (tool_only <= 0).mean() < 0.3  # the tool itself causes collisions
     decided = np.abs(theirs) > TIE

@@ -27,7 +27,7 @@ from smmdesign.robot.dh import PANDA_DH, PANDA_JOINT_LIMITS, modified_dh_frames
 from smmdesign.robot.reference import PyBulletArm
 from smmdesign.smm import SMM, compute_smm_batch
 from smmdesign.smm.continuation import trace_smm
-from smmdesign.smm.filter import MOVING_LINKS, SELF_COLLISION_PAIRS
+from smmdesign.smm.filter import MOVING_LINKS
 from smmdesign.smm.ik import ArmGeometry
 from smmdesign.smm.kernels import ik_kernel
 from smmdesign.task import generate_taskset
@@ -76,7 +76,7 @@ def pybullet_filter(robot: Robot, smm: SMM, halfspaces: list[HalfSpace]
             mu[k] = arm.manipulability(q)
             if np.any(q < lo) or np.any(q > hi):
                 continue
-            if arm.self_clearance(q, SELF_COLLISION_PAIRS, distance=0.02) <= 0.0:
+            if arm.self_clearance(q, robot.self_collision_pairs, distance=0.02) <= 0.0:
                 continue
             feasible[k] = arm.obstacle_clearance(q, MOVING_LINKS, distance=0.02) > 0.0
     return feasible, mu

@@ -121,7 +121,7 @@ def _semantic_errors(cfg: dict[str, Any]) -> list[str]:
                        "(max - min) / step an integer")
     for key, vec in (("robot.tool_offset", cfg["robot"]["tool_offset"]),
                      ("environment.ridge.center", cfg["environment"]["ridge"]["center"])):
-        if not all(math.isfinite(float(v)) for v in vec):
+        if vec is not None and not all(math.isfinite(float(v)) for v in vec):
             out.append(f"config field {key!r}: got {vec!r}; expected a finite 3-vector [m]")
     urdf = cfg["robot"]["urdf"]
     if urdf is not None:

@@ -3,9 +3,9 @@
 Snakemake's own `code` trigger only sees a rule's ten-line script, not the package it calls. The
 fingerprint of an entry module is a hash of every `smmdesign` module it can import, directly or
 through other modules (the static closure of its `import` statements, found with `ast`, lazy
-imports inside functions included), plus the robot descriptions (`*.urdf`) beside them. Rules
-carry it as a param, and design caches record it: editing the Filter changes the fingerprint of
-everything that scores a design and of nothing else.
+imports inside functions included), plus the robot descriptions (`*.urdf`, `*.srdf`) beside
+them. Rules carry it as a param, and design caches record it: editing the Filter changes the
+fingerprint of everything that scores a design and of nothing else.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from functools import cache
 from pathlib import Path
 
 PACKAGE = "smmdesign"
-_DATA_SUFFIXES = (".urdf",)  # data files read by the code beside them
+_DATA_SUFFIXES = (".urdf", ".srdf")  # data files read by the code beside them
 
 
 def package_root() -> Path:

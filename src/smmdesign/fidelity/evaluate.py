@@ -20,14 +20,13 @@ def _parts(config_json: str) -> tuple[Any, Any, Any, Any, Any, Any]:
     """Robot, geometry, environment, SMM settings, arm assignment, task settings of a config."""
     from smmdesign.environment import Environment
     from smmdesign.metric import MetricSettings, SmmSettings
-    from smmdesign.robot import load_xarm7
     from smmdesign.robot.settings import RobotSettings
     from smmdesign.smm.ik import ArmGeometry
     from smmdesign.task import TaskSettings
 
     config = json.loads(config_json)
     settings = RobotSettings.from_config(config["robot"])
-    robot = load_xarm7(settings.urdf, settings.tool_offset)
+    robot = settings.load()
     smm = SmmSettings.from_config(config["smm"])
     return (robot, ArmGeometry.from_robot(robot), Environment.from_config(config["environment"]),
             smm, (MetricSettings.from_config(config["metric"]), settings.tools),

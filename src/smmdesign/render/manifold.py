@@ -15,7 +15,10 @@ import numpy as np
 
 from smmdesign.errors import ConfigError
 from smmdesign.io import atomic_path
-from smmdesign.robot.model import CIRCULAR_JOINTS
+
+# The xArm7's circular joints (1, 3, 5, 7: 4π ranges), for caches written before the cache
+# recorded the robot's own (attribute `circular_joints`, Robot.circular).
+XARM7_CIRCULAR = np.array([True, False, True, False, True, False, True])
 
 STAGE_NAMES = {1: "joint limits", 2: "self-collision", 3: "ground / obstacle"}
 STAGE_GREY = {1: "0.78", 2: "0.55", 3: "0.30"}
@@ -34,50 +37,56 @@ def pick_cache_pair(cache: Mapping[str, Any]) -> int:
     return int(np.argmax(kept)) if n else 0
 
 
-def _joint_distance(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Joint-space distance [rad] between (..., 7) arrays, circular joints modulo 2π."""
+def _joint_distance(a: np.ndarray, b: np.ndarray, circular: np.ndarray) -> np.ndarray:
+    """Joint-space distance [rad] between (..., 7) arrays, circular (7,) joints modulo 2π."""
     d = a - b
-    d = np.where(CIRCULAR_JOINTS, (d + np.pi) % (2 * np.pi) - np.pi, d)
+    d = np.where(circular, (d + np.pi) % (2 * np.pi) - np.pi, d)
     return np.sqrt((d * d).sum(axis=-1))
 
 
-def curve_order(q: np.ndarray, branch: np.ndarray,
-                jump: float = 0.3) -> tuple[np.ndarray, np.ndarray]:
+def curve_order(q: np.ndarray, branch: np.ndarray, jump: float = 0.3,
+                circular: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Order the samples (K, 7) of one component along the curve.
 
     The samples come by (branch, q7): runs of one branch without a joint-space jump larger than
     `jump` [rad] are pieces of the curve; the pieces are chained greedily, each next piece the
     one with an end nearest to the current end (reversed if need be). Returns the order (K,)
     and the arc length s (K,) [rad] of each ordered sample (cumulative joint-space distance).
+    `circular` (7,) bool: the robot's joints compared modulo 2π (Robot.circular); the
+    xArm7's when None.
     """
+    circ = XARM7_CIRCULAR if circular is None else np.asarray(circular, bool)
     k = q.shape[0]
     if k == 0:
         return np.zeros(0, int), np.zeros(0)
-    step = _joint_distance(q[1:], q[:-1])
+    step = _joint_distance(q[1:], q[:-1], circ)
     cut = np.flatnonzero((np.diff(branch) != 0) | (step > jump)) + 1
     pieces = np.split(np.arange(k), cut)
     order = [pieces.pop(0)]
     while pieces:
         end = q[order[-1][-1]]
-        heads = _joint_distance(np.stack([q[p[0]] for p in pieces]), end)
-        tails = _joint_distance(np.stack([q[p[-1]] for p in pieces]), end)
+        heads = _joint_distance(np.stack([q[p[0]] for p in pieces]), end, circ)
+        tails = _joint_distance(np.stack([q[p[-1]] for p in pieces]), end, circ)
         i = int(np.argmin(np.minimum(heads, tails)))
         piece = pieces.pop(i)
         order.append(piece if heads[i] <= tails[i] else piece[::-1])
     idx = np.concatenate(order)
-    return idx, np.concatenate([[0.0], np.cumsum(_joint_distance(q[idx][1:], q[idx][:-1]))])
+    return idx, np.concatenate([[0.0], np.cumsum(_joint_distance(q[idx][1:], q[idx][:-1],
+                                                                  circ))])
 
 
 def arm_manifold(cache: Mapping[str, Any], arm: int, pair: int) -> dict[str, np.ndarray]:
     """One arm's SMM of one pair in curve order: q (K, 7), s (K,) [rad] with components laid
     end to end (a gap of 5 % between them), component, stage, feasible and mu (K,)."""
     g = cache[f"arm{arm}"]
+    circular = np.asarray(cache.get("attrs", {}).get("circular_joints", XARM7_CIRCULAR), bool)
     sel = np.flatnonzero(np.asarray(g["target"]) == pair)
     parts = []
     offset = 0.0
     for comp in np.unique(g["component"][sel]):
         idx = sel[g["component"][sel] == comp]
-        order, s = curve_order(np.asarray(g["q"][idx], float), np.asarray(g["branch"][idx]))
+        order, s = curve_order(np.asarray(g["q"][idx], float), np.asarray(g["branch"][idx]),
+                               circular=circular)
         parts.append((idx[order], s + offset))
         offset += float(s[-1]) if s.size else 0.0
         offset += 0.05 * max(offset, 1.0)

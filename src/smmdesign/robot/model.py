@@ -10,6 +10,7 @@ import hashlib
 import re
 import tempfile
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -24,7 +25,7 @@ if TYPE_CHECKING:
     from smmdesign.robot.tool import Tool
 
 N_JOINTS = 7
-CIRCULAR_JOINTS = np.array([True, False, True, False, True, False, True])  # 4π ranges
+CIRCULAR_RANGE = 2 * np.pi - 1e-9  # a joint with a range this wide has every angle mod 2π
 
 
 def default_urdf() -> Path:
@@ -132,7 +133,12 @@ class Robot:
         joint_limits: (7, 2) lower and upper limits [rad].
         parent_to_joint: (7, 4, 4) fixed transform of joint i's frame in link i-1's frame.
         capsules: Collision capsules of the base and every link (then the tool's, on link 7).
+        link_names: URDF names of the base and links 1..7, (8,).
+        model_hash: Hash of the description (URDF, SRDF) and the tool point.
         tool: The tool whose capsules end `capsules` (robot.tool.attach_tool), or None.
+        name: The robot's name ('xarm7', 'panda', 'iiwa7' or a user URDF's file stem).
+        self_collision_pairs: Link pairs (0 = base, i = link i; i < j) checked for
+            self-collision (robot.registry: from the SRDF, else every non-adjacent pair).
     """
 
     urdf_path: Path
@@ -143,6 +149,14 @@ class Robot:
     link_names: tuple[str, ...]
     model_hash: str = field(default="")
     tool: Tool | None = field(default=None)
+    name: str = field(default="custom")
+    self_collision_pairs: tuple[tuple[int, int], ...] = field(default=())
+
+    @property
+    def circular(self) -> np.ndarray:
+        """(7,) bool: joints whose range is at least 2π (− 1e-9), so that angles equal modulo
+        2π are the same configuration as far as the limits go (the xArm7's joints 1, 3, 5, 7)."""
+        return (self.joint_limits[:, 1] - self.joint_limits[:, 0]) >= CIRCULAR_RANGE
 
     # ---- kinematics ---------------------------------------------------------------------------
     def link_poses(self, q: np.ndarray) -> np.ndarray:
@@ -243,9 +257,12 @@ def _read_model(client: int, body: int, tool_offset: np.ndarray) -> dict[str, ob
     n = pb.getNumJoints(body, physicsClientId=client)
     revolute = [j for j in range(n)
                 if pb.getJointInfo(body, j, physicsClientId=client)[2] == pb.JOINT_REVOLUTE]
-    if len(revolute) != N_JOINTS or revolute != list(range(N_JOINTS)):
-        raise RobotModelError(f"expected 7 revolute joints first in the chain, found "
-                              f"{len(revolute)}")
+    if len(revolute) != N_JOINTS:
+        raise RobotModelError(f"expected a 7-DOF arm (7 revolute joints), found "
+                              f"{len(revolute)} revolute joints")
+    if revolute != list(range(N_JOINTS)):
+        raise RobotModelError(f"the 7 revolute joints must be the first joints of the chain "
+                              f"(PyBullet joint indices 0..6), found them at {revolute}")
     limits = np.zeros((N_JOINTS, 2))
     fixed = np.tile(np.eye(4), (N_JOINTS, 1, 1))
     names = [pb.getBodyInfo(body, physicsClientId=client)[0].decode()]
@@ -284,18 +301,27 @@ def _read_model(client: int, body: int, tool_offset: np.ndarray) -> dict[str, ob
             "link_names": tuple(names)}
 
 
-def load_xarm7(urdf_path: str | Path | None = None,
-               tool_offset: tuple[float, float, float] | np.ndarray = (0.0, 0.0, 0.0)) -> Robot:
-    """Load the xArm7 (or another 7-revolute-joint URDF with z axes) through PyBullet.
+def read_robot(urdf_path: Path, tool_offset: np.ndarray, name: str,
+               pairs_of: Callable[[tuple[str, ...]], tuple[tuple[int, int], ...]],
+               extra_hash: bytes = b"") -> Robot:
+    """Read a 7-revolute-joint URDF (local-z axes, capsule collisions) through PyBullet.
+
+    Use robot.registry.load_robot; this is its PyBullet part.
 
     Args:
-        urdf_path: URDF file; the package's own xArm7 when None.
-        tool_offset: Tool point in the flange frame [m], a 3-vector.
+        urdf_path: The URDF file.
+        tool_offset: Tool point in the flange (link 7) frame [m], (3,).
+        name: The robot's name.
+        pairs_of: Self-collision link pairs from the link names (base, links 1..7).
+        extra_hash: Further bytes the model hash covers (the SRDF).
 
     Returns:
         The robot model with tables read from PyBullet and checked against its FK.
+
+    Raises:
+        RobotModelError: Naming the file and what is wrong with it.
     """
-    path = Path(urdf_path) if urdf_path is not None else default_urdf()
+    path = Path(urdf_path)
     offset = np.asarray(tool_offset, dtype=float)
     if offset.shape != (3,) or not np.all(np.isfinite(offset)):
         raise RobotModelError(f"tool_offset must be a finite 3-vector in metres, got "
@@ -311,16 +337,17 @@ def load_xarm7(urdf_path: str | Path | None = None,
             body = load_urdf_body(client, path)
         except pb.error as exc:
             raise RobotModelError(f"PyBullet cannot load robot URDF {str(path)!r}: {exc}") from exc
-        tables = _read_model(client, body, offset)
-        robot = Robot(urdf_path=path, tool_offset=offset,
-                      model_hash=hashlib.sha256(text + offset.tobytes()).hexdigest()[:16],
-                      **tables)  # type: ignore[arg-type]
+        try:
+            tables = _read_model(client, body, offset)
+        except RobotModelError as exc:
+            raise RobotModelError(f"robot URDF {str(path)!r}: {exc}") from exc
+        pairs = pairs_of(tables["link_names"])  # type: ignore[arg-type]
+        digest = hashlib.sha256(text + offset.tobytes() + extra_hash).hexdigest()[:16]
+        robot = Robot(urdf_path=path, tool_offset=offset, model_hash=digest, name=name,
+                      self_collision_pairs=pairs, **tables)  # type: ignore[arg-type]
         _check_against_pybullet(robot, client, body)
     finally:
         pb.disconnect(client)
-    from smmdesign.smm.ik import ArmGeometry
-
-    ArmGeometry.from_robot(robot)  # the closed-form SMM needs the xArm7 structure: fail early
     return robot
 
 

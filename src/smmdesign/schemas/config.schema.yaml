@@ -71,18 +71,33 @@ properties:
     additionalProperties: false
     default: {}
     properties:
+      name:
+        description: >
+          A packaged arm (smmdesign.robot.load_robot): xarm7 (UFACTORY xArm7, the paper's),
+          panda (Franka Emika Panda) or iiwa7 (KUKA LBR iiwa), each with its URDF (capsule
+          collisions) and SRDF (self-collision pairs). robot.urdf, when set, overrides it.
+        enum: [xarm7, panda, iiwa7]
+        default: xarm7
       urdf:
         description: >
-          URDF of a 7-revolute-joint arm with local-z axes and capsule collision shapes; null
-          selects the package's xArm7. Relative paths are relative to the working directory.
+          URDF of a 7-revolute-joint arm with local-z axes and capsule collision shapes
+          (overrides robot.name); its self-collision pairs come from <stem>.srdf beside it if
+          present, else every non-adjacent link pair is checked. null = the packaged arm
+          robot.name. Relative paths are relative to the working directory.
         type: ["string", "null"]
         default: null
       tool_offset:
         description: >-
-          Tool point in the flange (link 7) frame [m], a 3-vector. The paper does not give it;
-          the default is the TCP of the UFACTORY xArm Gripper, 0.172 m along the flange z axis.
-        $ref: "#/$defs/vector3"
-        default: [0.0, 0.0, 0.172]
+          Tool point in the flange (link 7) frame [m], a 3-vector, or null for the arm's
+          default: its standard gripper's TCP (xarm7: xArm Gripper, (0, 0, 0.172); panda:
+          flange 0.107 + Franka Hand TCP 0.1034, (0, 0, 0.2104); iiwa7: flange 0.045 +
+          Robotiq 2F-85 TCP 0.174, (0, 0, 0.219)), (0, 0, 0) for a robot.urdf. The paper
+          does not give it; config/config.yaml sets the xArm Gripper's TCP explicitly.
+        type: ["array", "null"]
+        items: {type: number}
+        minItems: 3
+        maxItems: 3
+        default: null
       tools:
         description: >
           Tools with collision geometry (smmdesign.robot.tool): pepper is on the arm that grasps

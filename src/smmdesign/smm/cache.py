@@ -2,7 +2,8 @@
 
 Layout (see README, "HDF5 layouts"):
   /            attrs: kind="smm_cache", schema_version, package_version, design (5,),
-               design_fields, step_deg, max_gap_rad, robot_model_hash, tool_offset, n_targets,
+               design_fields, step_deg, max_gap_rad, robot_model_hash, tool_offset,
+               robot_name, circular_joints (7,) bool (Robot.circular), n_targets,
                success_rate, md, m, shoulders_feasible, complete (set last)
   /pairs       md (N,), m (N,), success (N,) bool
   /arm0, /arm1 attrs: reaches ("P" or "C"); datasets base_in_world (4,4),
@@ -43,6 +44,7 @@ def write_smm_cache(path: str | Path, evaluation: Any, rho: np.ndarray, settings
             "design": np.asarray(rho, dtype=float), "design_fields": list(DESIGN_FIELDS),
             "step_deg": float(settings.step_deg), "max_gap_rad": float(settings.max_gap_rad),
             "robot_model_hash": robot.model_hash, "tool_offset": robot.tool_offset,
+            "robot_name": robot.name, "circular_joints": np.asarray(robot.circular, bool),
             "n_targets": int(ev.n_targets), "success_rate": float(ev.success_rate),
             "md": float(ev.md), "m": float(ev.m),
             "shoulders_feasible": bool(ev.shoulders_feasible), "complete": False})

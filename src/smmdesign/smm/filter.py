@@ -10,10 +10,12 @@ import numpy as np
 from smmdesign.robot.model import Robot
 from smmdesign.smm.geometry import segment_distance
 
-# Link pairs that MoveIt's SRDF keeps enabled for the xArm7 (0 = base): DESIGN.md §3.
-SELF_COLLISION_PAIRS: tuple[tuple[int, int], ...] = (
+# Link pairs that MoveIt's SRDF keeps enabled for the xArm7 (0 = base): DESIGN.md §3. Each
+# robot carries its own (Robot.self_collision_pairs, from its SRDF); this is the xArm7's, for
+# reference and tests.
+XARM7_SELF_COLLISION_PAIRS: tuple[tuple[int, int], ...] = (
     (0, 4), (0, 5), (0, 6), (0, 7), (1, 5), (1, 6), (1, 7), (2, 4), (2, 5), (2, 6), (2, 7))
-MOVING_LINKS = (1, 2, 3, 4, 5, 6, 7)
+MOVING_LINKS = (1, 2, 3, 4, 5, 6, 7)  # every link of a 7-DOF arm but the base
 
 
 class Obstacle(Protocol):
@@ -35,13 +37,14 @@ def capsules_in_base(robot: Robot, link_poses: np.ndarray) -> tuple[np.ndarray, 
 
 def capsule_pairs(robot: Robot) -> tuple[np.ndarray, np.ndarray]:
     """Indices (i, j) of the capsule pairs checked for self-collision: the link pairs of
-    SELF_COLLISION_PAIRS, then each tool capsule with the links it may not touch."""
+    robot.self_collision_pairs, then each tool capsule with the links it may not touch.
+    Computed from the robot each call (no cache that another robot could hit)."""
     from smmdesign.robot.tool import tool_capsule_pairs
 
     link = robot.capsules.link
     n_link = link.shape[0] - (robot.tool.n_capsules if robot.tool is not None else 0)
     link = link[:n_link]
-    pairs = [(i, j) for li, lj in SELF_COLLISION_PAIRS
+    pairs = [(i, j) for li, lj in robot.self_collision_pairs
              for i in np.flatnonzero(link == li) for j in np.flatnonzero(link == lj)]
     arr = np.vstack([np.array(pairs, dtype=int).reshape(-1, 2), tool_capsule_pairs(robot)])
     return arr[:, 0], arr[:, 1]

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from smmdesign.errors import RobotModelError
-from smmdesign.robot.model import CIRCULAR_JOINTS, Robot
+from smmdesign.robot.model import Robot
 
 N_BRANCHES = 8
 _TOL_STRUCT = 1e-12
@@ -75,7 +75,7 @@ class ArmGeometry:
         b = float(2 * (g[0] * p5[0] + g[1] * p5[1]))
         c = float(2 * (g[1] * p5[0] - g[0] * p5[1]))
         lo = robot.joint_limits[:, 0]
-        wrap_low = np.where(CIRCULAR_JOINTS, -np.pi, lo)
+        wrap_low = np.where(robot.circular, -np.pi, lo)
         return ArmGeometry(shoulder=pos[0].copy(), p4=pos[3].copy(), p5=p5.copy(),
                            p7=pos[6].copy(), r4=rot[3].copy(), r5=rot[4].copy(),
                            r6=rot[5].copy(), r7=rot[6].copy(), k_b_c=(k, b, c), c0=c0,
