@@ -1,14 +1,25 @@
-"""Fit collision capsules to the official xArm7 meshes (dev script, not part of the package).
+"""Fit collision capsules to a robot's link meshes (dev script, not part of the package).
 
-For every link, refines a hand-made initial design (INITIAL: 1-3 segments along the joint housings
-and tubes) with Powell's method. The radii follow from the segments: the smallest radii, found by
-alternating assignment, that put every mesh vertex MARGIN inside the union. The cost is the union
-volume on a 6 mm grid, not counted beyond the faces that mate with a neighbouring link (MATING),
-plus RADIUS_WEIGHT * sum of radii (keeps capsules slender rather than fat spheres).
-Prints the coverage numbers and a CAPSULES table to paste into tools/make_urdf.py (visual roles
-are added by hand). A full run takes a few minutes.
+For every link, refines an initial design (1-3 segments) with Powell's method. The radii follow
+from the segments: the smallest radii, found by alternating assignment, that put every mesh vertex
+MARGIN inside the union. The cost is the union volume on a grid, not counted beyond the faces that
+mate with a neighbouring link (MATING, xArm7 only), plus RADIUS_WEIGHT * sum of radii (keeps
+capsules slender rather than fat spheres).
 
-Run: python tools/fit_capsules.py [MESH_DIR]   (default: src/smmdesign/robot/meshes/xarm7)
+Two sources of meshes and initial designs:
+- the xArm7 (default): the official meshes in robot/meshes/xarm7 and a hand-made initial design
+  (INITIAL: segments along the joint housings and tubes); prints the coverage numbers and a
+  CAPSULES table to paste into tools/make_urdf.py (visual roles are added by hand). A few minutes.
+- a pybullet_data robot (`--robot panda` or `--robot iiwa7`, tools/robot_sources.py): the
+  collision meshes of the source URDF in each link frame, as PyBullet places them (collision
+  origin, mesh scale); initial designs are automatic (auto_initial: k-means clusters of the
+  vertices split along the principal axis, one segment per cluster along its principal axis,
+  k = 1, 2, 3, the smallest k within K_TOLERANCE of the best cost kept). Writes
+  tools/capsules/<robot>.json, read by tools/make_description.py.
+
+Run: python tools/fit_capsules.py [MESH_DIR [LINK ...]]   (xArm7; default mesh dir
+     src/smmdesign/robot/meshes/xarm7)
+     python tools/fit_capsules.py --robot panda|iiwa7 [--quick]
 """
 
 from __future__ import annotations
@@ -43,8 +54,10 @@ SIDES = ["-x", "-y", "-z", "+x", "+y", "+z"]
 
 
 def penalised_sides(name: str) -> np.ndarray:
-    """(6,) bool: True for bbox sides that do not mate with a neighbour (volume counted there)."""
-    mating = MATING[name].split()
+    """(6,) bool: True for bbox sides that do not mate with a neighbour (volume counted there).
+
+    Links without a MATING entry (robots other than the xArm7) count every side."""
+    mating = MATING.get(name, "").split()
     return np.array([s not in mating for s in SIDES])
 
 
@@ -97,10 +110,9 @@ def capsule_boxes(segs: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, np.ndarr
 
 
 def fit_link(name: str, verts: np.ndarray, init: np.ndarray,
-             maxfev: int = 2500) -> tuple[np.ndarray, np.ndarray]:
-    """Refine segments (K, 2, 3) from init; returns segments and radii (K,) [m]."""
+             maxfev: int = 2500, h: float = 0.006) -> tuple[np.ndarray, np.ndarray]:
+    """Refine segments (K, 2, 3) from init on an h [m] grid; returns segments and radii (K,) [m]."""
     pen = penalised_sides(name)
-    h = 0.006
     lo = verts.min(axis=0) - np.where(pen[:3], 0.05, 0.0)
     hi = verts.max(axis=0) + np.where(pen[3:], 0.05, 0.0)
     axes = [np.arange(lo_i + h / 2, hi_i, h) for lo_i, hi_i in zip(lo, hi, strict=True)]
@@ -140,10 +152,93 @@ def report(name: str, verts: np.ndarray, segs: np.ndarray, r: np.ndarray,
             f"union={vol * 1e6:5.0f} cm3 hull={hull * 1e6:5.0f} bbox={bbox * 1e6:5.0f} "
             f"union/hull={vol / hull:4.2f} union/bbox={vol / bbox:4.2f} "
             f"excess free={excess[pen].max() * 1e3:4.1f} mm "
-            f"mating={excess[~pen].max() * 1e3:4.1f} mm")
+            f"mating={excess[~pen].max(initial=0.0) * 1e3:4.1f} mm")
+
+
+# ---- any robot: automatic initial designs (pybullet_data sources, tools/robot_sources.py) -------
+K_TOLERANCE = 0.10  # keep the fewest capsules whose cost is within this fraction of the best
+
+
+def auto_initial(verts: np.ndarray, k: int, iterations: int = 30) -> np.ndarray:
+    """Initial segments (k, 2, 3) [m]: k-means clusters of the vertices, each one segment.
+
+    The clusters start as k slices along the vertices' principal axis (deterministic) and are
+    refined by Lloyd iterations; each segment runs along its cluster's principal axis between
+    the 10th and 90th percentiles of the projections onto it.
+    """
+    centre = verts.mean(axis=0)
+    axis = np.linalg.svd(verts - centre, full_matrices=False)[2][0]
+    t = (verts - centre) @ axis
+    edges = np.quantile(t, np.linspace(0, 1, k + 1))
+    label = np.clip(np.searchsorted(edges, t, side="right") - 1, 0, k - 1)
+    for _ in range(iterations):
+        means = np.array([verts[label == c].mean(axis=0) if np.any(label == c) else centre
+                          for c in range(k)])
+        new = np.argmin(np.linalg.norm(verts[:, None] - means[None], axis=-1), axis=1)
+        if np.array_equal(new, label):
+            break
+        label = new
+    segs = []
+    for c in range(k):
+        pts = verts[label == c] if np.sum(label == c) >= 3 else verts
+        mid = pts.mean(axis=0)
+        u = np.linalg.svd(pts - mid, full_matrices=False)[2][0]
+        proj = (pts - mid) @ u
+        lo, hi = np.quantile(proj, [0.1, 0.9])
+        segs.append([mid + lo * u, mid + hi * u])
+    return np.array(segs)
+
+
+def fit_auto(name: str, verts: np.ndarray, maxfev: int,
+             h: float) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    """Fit 1, 2 and 3 capsules from auto_initial; keep the fewest within K_TOLERANCE of the
+    best union volume. Returns segments (K, 2, 3), radii (K,) [m] and one note per k."""
+    fits, notes = [], []
+    box_lo, box_hi = verts.min(axis=0) - 0.06, verts.max(axis=0) + 0.06
+    samples = box_lo + (box_hi - box_lo) * np.random.default_rng(1).random((100000, 3))
+    for k in (1, 2, 3):
+        segs, r = fit_link(name, verts, auto_initial(verts, k), maxfev=maxfev, h=h)
+        keep = r > MARGIN + 1e-6  # a capsule that owns no vertex has radius MARGIN: drop it
+        segs, r = segs[keep], r[keep]
+        vol = union_fraction(samples, segs, r) * float(np.prod(box_hi - box_lo))
+        fits.append((vol, segs, r))
+        notes.append(f"k={k}: union {vol * 1e6:.0f} cm3, radii {np.round(r, 4).tolist()}")
+    best = min(f[0] for f in fits)
+    vol, segs, r = next(f for f in fits if f[0] <= (1 + K_TOLERANCE) * best)
+    return segs, r, notes
+
+
+def fit_robot(robot: str, quick: bool = False) -> None:
+    """Fit every arm link of a tools/robot_sources.py robot; write tools/capsules/<robot>.json."""
+    import json
+
+    from robot_sources import CAPSULE_DIR, SOURCES, collision_vertices
+
+    source = SOURCES[robot]
+    meshes = collision_vertices(source)
+    maxfev, h = (300, 0.01) if quick else (2500, 0.006)
+    rng = np.random.default_rng(0)
+    table, lines = {}, []
+    for name in source.links:
+        segs, r, notes = fit_auto(name, meshes[name], maxfev, h)
+        lines.append(report(name, meshes[name], segs, r, rng))
+        lines += [f"    {n}" for n in notes]
+        print("\n".join(lines[-4:]), flush=True)
+        table[name] = [[s[0].tolist(), s[1].tolist(), float(ri)]
+                       for s, ri in zip(segs, r, strict=True)]
+    CAPSULE_DIR.mkdir(exist_ok=True)
+    out = CAPSULE_DIR / f"{robot}.json"
+    out.write_text(json.dumps({
+        "robot": robot, "source": source.urdf, "margin_m": MARGIN,
+        "fit": {"maxfev": maxfev, "grid_m": h, "k_tolerance": K_TOLERANCE},
+        "links": table, "report": lines}, indent=1) + "\n")
+    print(f"wrote {out}")
 
 
 def main() -> None:
+    if len(sys.argv) > 1 and sys.argv[1] == "--robot":
+        fit_robot(sys.argv[2], quick="--quick" in sys.argv[3:])
+        return
     here = Path(__file__).resolve().parents[1]
     mesh_dir = Path(sys.argv[1]) if len(sys.argv) > 1 else \
         here / "src" / "smmdesign" / "robot" / "meshes" / "xarm7"
