@@ -110,11 +110,15 @@ def capsule_boxes(segs: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, np.ndarr
 
 
 def fit_link(name: str, verts: np.ndarray, init: np.ndarray,
-             maxfev: int = 2500, h: float = 0.006) -> tuple[np.ndarray, np.ndarray]:
-    """Refine segments (K, 2, 3) from init on an h [m] grid; returns segments and radii (K,) [m]."""
+             maxfev: int = 2500, h: float = 0.006,
+             pad: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
+    """Refine segments (K, 2, 3) from init; returns segments and radii (K,) [m].
+
+    The union volume is counted on an h [m] grid over the vertices' bounding box, widened by
+    pad [m] on the sides that do not mate with a neighbour."""
     pen = penalised_sides(name)
-    lo = verts.min(axis=0) - np.where(pen[:3], 0.05, 0.0)
-    hi = verts.max(axis=0) + np.where(pen[3:], 0.05, 0.0)
+    lo = verts.min(axis=0) - np.where(pen[:3], pad, 0.0)
+    hi = verts.max(axis=0) + np.where(pen[3:], pad, 0.0)
     axes = [np.arange(lo_i + h / 2, hi_i, h) for lo_i, hi_i in zip(lo, hi, strict=True)]
     grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
     k = len(init)
@@ -156,21 +160,27 @@ def report(name: str, verts: np.ndarray, segs: np.ndarray, r: np.ndarray,
 
 
 # ---- any robot: automatic initial designs (pybullet_data sources, tools/robot_sources.py) -------
+GENERIC_PAD = 0.08  # [m] grid beyond the mesh box: protrusion up to this far is counted
 K_TOLERANCE = 0.10  # keep the fewest capsules whose cost is within this fraction of the best
 
 
-def auto_initial(verts: np.ndarray, k: int, iterations: int = 30) -> np.ndarray:
+def auto_initial(verts: np.ndarray, k: int, seeds: np.ndarray | None = None,
+                 iterations: int = 30) -> np.ndarray:
     """Initial segments (k, 2, 3) [m]: k-means clusters of the vertices, each one segment.
 
-    The clusters start as k slices along the vertices' principal axis (deterministic) and are
-    refined by Lloyd iterations; each segment runs along its cluster's principal axis between
-    the 10th and 90th percentiles of the projections onto it.
+    The clusters start from `seeds` (k points, e.g. the link's joint origins) or, without
+    seeds, as k slices along the vertices' principal axis, and are refined by Lloyd
+    iterations; each segment runs along its cluster's principal axis between the 10th and 90th
+    percentiles of the projections onto it. Deterministic.
     """
     centre = verts.mean(axis=0)
-    axis = np.linalg.svd(verts - centre, full_matrices=False)[2][0]
-    t = (verts - centre) @ axis
-    edges = np.quantile(t, np.linspace(0, 1, k + 1))
-    label = np.clip(np.searchsorted(edges, t, side="right") - 1, 0, k - 1)
+    if seeds is None:
+        axis = np.linalg.svd(verts - centre, full_matrices=False)[2][0]
+        t = (verts - centre) @ axis
+        edges = np.quantile(t, np.linspace(0, 1, k + 1))
+        label = np.clip(np.searchsorted(edges, t, side="right") - 1, 0, k - 1)
+    else:
+        label = np.argmin(np.linalg.norm(verts[:, None] - seeds[None], axis=-1), axis=1)
     for _ in range(iterations):
         means = np.array([verts[label == c].mean(axis=0) if np.any(label == c) else centre
                           for c in range(k)])
@@ -189,41 +199,67 @@ def auto_initial(verts: np.ndarray, k: int, iterations: int = 30) -> np.ndarray:
     return np.array(segs)
 
 
-def fit_auto(name: str, verts: np.ndarray, maxfev: int,
+def initial_designs(verts: np.ndarray, k: int,
+                    child_origin: np.ndarray | None) -> list[tuple[str, np.ndarray]]:
+    """Automatic initial designs with k segments: principal-axis slices, and for k = 2, 3
+    clusters seeded at the link's joint origin and its child joint's origin (and midpoint)."""
+    out = [("principal axis", auto_initial(verts, k))]
+    if child_origin is not None and k > 1:
+        seeds = np.linspace(np.zeros(3), child_origin, k)
+        out.append(("joint origins", auto_initial(verts, k, seeds)))
+    return out
+
+
+def fit_auto(name: str, verts: np.ndarray, child_origin: np.ndarray | None, maxfev: int,
              h: float) -> tuple[np.ndarray, np.ndarray, list[str]]:
-    """Fit 1, 2 and 3 capsules from auto_initial; keep the fewest within K_TOLERANCE of the
-    best union volume. Returns segments (K, 2, 3), radii (K,) [m] and one note per k."""
+    """Fit 1, 2 and 3 capsules from each initial design; per k keep the smallest union, then
+    the fewest capsules within K_TOLERANCE of the best union volume.
+
+    Returns:
+        Segments (K, 2, 3), radii (K,) [m] and one note per fit.
+    """
     fits, notes = [], []
-    box_lo, box_hi = verts.min(axis=0) - 0.06, verts.max(axis=0) + 0.06
-    samples = box_lo + (box_hi - box_lo) * np.random.default_rng(1).random((100000, 3))
+    box_lo, box_hi = verts.min(axis=0) - 0.12, verts.max(axis=0) + 0.12
+    samples = box_lo + (box_hi - box_lo) * np.random.default_rng(1).random((200000, 3))
     for k in (1, 2, 3):
-        segs, r = fit_link(name, verts, auto_initial(verts, k), maxfev=maxfev, h=h)
-        keep = r > MARGIN + 1e-6  # a capsule that owns no vertex has radius MARGIN: drop it
-        segs, r = segs[keep], r[keep]
-        vol = union_fraction(samples, segs, r) * float(np.prod(box_hi - box_lo))
-        fits.append((vol, segs, r))
-        notes.append(f"k={k}: union {vol * 1e6:.0f} cm3, radii {np.round(r, 4).tolist()}")
+        best_k = None
+        for label, init in initial_designs(verts, k, child_origin):
+            segs, r = fit_link(name, verts, init, maxfev=maxfev, h=h, pad=GENERIC_PAD)
+            keep = r > MARGIN + 1e-6  # a capsule that owns no vertex has radius MARGIN
+            segs, r = segs[keep], r[keep]
+            vol = union_fraction(samples, segs, r) * float(np.prod(box_hi - box_lo))
+            notes.append(f"k={k} from {label}: {len(r)} capsules, union {vol * 1e6:.0f} cm3, "
+                         f"radii {np.round(r, 4).tolist()}")
+            if best_k is None or vol < best_k[0]:
+                best_k = (vol, segs, r)
+        assert best_k is not None
+        fits.append(best_k)
     best = min(f[0] for f in fits)
     vol, segs, r = next(f for f in fits if f[0] <= (1 + K_TOLERANCE) * best)
     return segs, r, notes
 
 
 def fit_robot(robot: str, quick: bool = False) -> None:
-    """Fit every arm link of a tools/robot_sources.py robot; write tools/capsules/<robot>.json."""
+    """Fit every arm link of a tools/robot_sources.py robot; write tools/capsules/<robot>.json.
+
+    The base's -z side is its mounting face (MATING): protrusion below it is not counted.
+    """
     import json
 
-    from robot_sources import CAPSULE_DIR, SOURCES, collision_vertices
+    from robot_sources import CAPSULE_DIR, SOURCES, child_joint_origins, collision_vertices
 
     source = SOURCES[robot]
     meshes = collision_vertices(source)
-    maxfev, h = (300, 0.01) if quick else (2500, 0.006)
+    children = child_joint_origins(source)
+    MATING[source.links[0]] = "-z"
+    maxfev, h = (300, 0.012) if quick else (1500, 0.008)
     rng = np.random.default_rng(0)
     table, lines = {}, []
     for name in source.links:
-        segs, r, notes = fit_auto(name, meshes[name], maxfev, h)
+        segs, r, notes = fit_auto(name, meshes[name], children.get(name), maxfev, h)
         lines.append(report(name, meshes[name], segs, r, rng))
         lines += [f"    {n}" for n in notes]
-        print("\n".join(lines[-4:]), flush=True)
+        print("\n".join([lines[-len(notes) - 1]] + lines[-len(notes):]), flush=True)
         table[name] = [[s[0].tolist(), s[1].tolist(), float(ri)]
                        for s, ri in zip(segs, r, strict=True)]
     CAPSULE_DIR.mkdir(exist_ok=True)

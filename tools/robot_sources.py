@@ -169,3 +169,17 @@ def _check_against_pybullet(source: Source,
                 assert np.allclose(com @ local, frame, atol=1e-9), (name, com @ local, frame)
     finally:
         pb.disconnect(client)
+
+
+def child_joint_origins(source: Source) -> dict[str, np.ndarray]:
+    """Origin of each arm link's child joint in the link frame [m] (links without one absent)."""
+    root = ET.parse(source.path).getroot()
+    keep = set(source.links) | set(source.extra)
+    out = {}
+    for joint in root.findall("joint"):
+        parent, child = joint.find("parent"), joint.find("child")
+        assert parent is not None and child is not None
+        name = parent.get("link", "")
+        if name in source.links and child.get("link") in keep and name not in out:
+            out[name] = origin_matrix(joint.find("origin"))[:3, 3]
+    return out
