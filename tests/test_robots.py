@@ -78,7 +78,7 @@ def test_self_collision_verdicts_match_pybullet(arm, filter_verdicts):
         theirs = np.array([ref.self_clearance(x, arm.self_collision_pairs, distance=1.0)
                            for x in q])
     assert np.all(within)
-    assert 0.01 < (theirs <= 0).mean() < 0.7  # both verdicts occur
+    assert 5 <= (theirs <= 0).sum() <= N_FILTER - 5  # both verdicts occur
     decided = np.abs(theirs) > TIE
     assert np.array_equal((mine > 0)[decided], (theirs > 0)[decided])
     assert np.array_equal((fast > 0)[decided], (theirs > 0)[decided])

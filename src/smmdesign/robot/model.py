@@ -20,6 +20,7 @@ import numpy as np
 import pybullet as pb
 
 from smmdesign.errors import RobotModelError
+from smmdesign.robot.pybullet_meshes import loadable_urdf_text, uses_pybullet_data
 
 if TYPE_CHECKING:
     from smmdesign.robot.tool import Tool
@@ -41,7 +42,9 @@ def load_urdf_body(client: int, urdf: str | Path, visual: bool = False,
     The packaged URDF names its visual meshes relative to itself (`meshes/xarm7/*.stl`). A copy
     of it elsewhere (a test's bent variant, a user's edit) would fail to load for want of the
     meshes, although kinematics and collision never read them: such a URDF is loaded again with
-    its `<visual>` elements removed (PyBullet then draws the collision shapes).
+    its `<visual>` elements removed (PyBullet then draws the collision shapes). A URDF naming
+    meshes in pybullet_data (`package://pybullet_data/...`: the Panda, the iiwa7) is loaded as
+    a copy with those resolved, or without visuals (robot.pybullet_meshes).
 
     Args:
         client: PyBullet client id.
@@ -57,6 +60,12 @@ def load_urdf_body(client: int, urdf: str | Path, visual: bool = False,
     kwargs = {"basePosition": list(base_position), "baseOrientation": list(base_orientation),
               "useFixedBase": True, "physicsClientId": client}
     flags = 0 if visual else pb.URDF_IGNORE_VISUAL_SHAPES
+    source = Path(urdf).read_text()
+    if uses_pybullet_data(source):  # the Panda's and iiwa7's meshes stay in pybullet_data
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / Path(urdf).name
+            path.write_text(loadable_urdf_text(source, visual))
+            return int(pb.loadURDF(str(path), flags=flags, **kwargs))
     try:
         return int(pb.loadURDF(str(urdf), flags=flags, **kwargs))
     except pb.error:
@@ -297,12 +306,15 @@ def _read_model(client: int, body: int, tool_offset: np.ndarray) -> dict[str, ob
         b=np.array([c[2] for c in caps]),
         radius=np.array([c[3] for c in caps]),
     )
+    others = tuple(pb.getJointInfo(body, j, physicsClientId=client)[12].decode()
+                   for j in range(N_JOINTS, n))  # links beyond the arm (a flange, a hand)
     return {"joint_limits": limits, "parent_to_joint": fixed, "capsules": capsules,
-            "link_names": tuple(names)}
+            "link_names": tuple(names), "other_links": others}
 
 
 def read_robot(urdf_path: Path, tool_offset: np.ndarray, name: str,
-               pairs_of: Callable[[tuple[str, ...]], tuple[tuple[int, int], ...]],
+               pairs_of: Callable[[tuple[str, ...], tuple[str, ...]],
+                                  tuple[tuple[int, int], ...]],
                extra_hash: bytes = b"") -> Robot:
     """Read a 7-revolute-joint URDF (local-z axes, capsule collisions) through PyBullet.
 
@@ -312,7 +324,8 @@ def read_robot(urdf_path: Path, tool_offset: np.ndarray, name: str,
         urdf_path: The URDF file.
         tool_offset: Tool point in the flange (link 7) frame [m], (3,).
         name: The robot's name.
-        pairs_of: Self-collision link pairs from the link names (base, links 1..7).
+        pairs_of: Self-collision link pairs from the link names (base, links 1..7) and the
+            names of the URDF's further links (beyond link 7).
         extra_hash: Further bytes the model hash covers (the SRDF).
 
     Returns:
@@ -341,7 +354,8 @@ def read_robot(urdf_path: Path, tool_offset: np.ndarray, name: str,
             tables = _read_model(client, body, offset)
         except RobotModelError as exc:
             raise RobotModelError(f"robot URDF {str(path)!r}: {exc}") from exc
-        pairs = pairs_of(tables["link_names"])  # type: ignore[arg-type]
+        others = tables.pop("other_links")
+        pairs = pairs_of(tables["link_names"], others)  # type: ignore[arg-type]
         digest = hashlib.sha256(text + offset.tobytes() + extra_hash).hexdigest()[:16]
         robot = Robot(urdf_path=path, tool_offset=offset, model_hash=digest, name=name,
                       self_collision_pairs=pairs, **tables)  # type: ignore[arg-type]

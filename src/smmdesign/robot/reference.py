@@ -29,7 +29,7 @@ def _load_body(robot: Robot, client: int, base_in_world: np.ndarray | None) -> i
                               base_orientation=orientation)
     # Collisions only: the copy drops the visual meshes (named relative to the package URDF).
     text = re.sub(r"<visual>.*?</visual>", "", robot.urdf_path.read_text(), flags=re.S)
-    text = urdf_with_tool(text, robot.tool)
+    text = urdf_with_tool(text, robot.tool, parent=robot.link_names[7])
     fd, name = tempfile.mkstemp(suffix=".urdf")
     try:
         with os.fdopen(fd, "w") as fh:
@@ -54,7 +54,8 @@ class PyBulletArm:
     def tool_links(self) -> list[int]:
         """PyBullet link indices of the tool capsules (one link each)."""
         n = self.robot.tool.n_capsules if self.robot.tool is not None else 0
-        return [N_JOINTS + t for t in range(n)]
+        first = pb.getNumJoints(self.body, physicsClientId=self.client) - n  # appended last
+        return [first + t for t in range(n)]
 
     def close(self) -> None:
         """Disconnect the client."""

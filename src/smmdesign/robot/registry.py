@@ -72,14 +72,16 @@ def non_adjacent_pairs(n_links: int = N_JOINTS + 1) -> tuple[tuple[int, int], ..
     return tuple((i, j) for i in range(n_links) for j in range(i + 2, n_links))
 
 
-def _srdf_pairs(srdf: Path) -> Callable[[tuple[str, ...]], tuple[tuple[int, int], ...]]:
+def _srdf_pairs(srdf: Path) -> Callable[[tuple[str, ...], tuple[str, ...]],
+                                        tuple[tuple[int, int], ...]]:
     """The SRDF's enabled link pairs as a function of the link names, errors as
     RobotModelError naming the file."""
     from smmdesign.robot.srdf import enabled_link_pairs
 
-    def pairs_of(link_names: tuple[str, ...]) -> tuple[tuple[int, int], ...]:
+    def pairs_of(link_names: tuple[str, ...], others: tuple[str, ...]
+                 ) -> tuple[tuple[int, int], ...]:
         try:
-            pairs = enabled_link_pairs(link_names, srdf)
+            pairs = enabled_link_pairs(link_names, srdf, others)
         except RobotModelError:
             raise
         except Exception as exc:  # a parse error of the XML, an unreadable file
@@ -130,7 +132,7 @@ def load_robot(name_or_urdf: str | Path,
     if name in ROBOTS and urdf == packaged_file(ROBOTS[name].urdf):
         raise RobotModelError(f"the packaged SRDF {str(srdf)!r} of robot {name!r} is missing")
     return read_robot(urdf, np.asarray(offset, dtype=float), name,
-                      lambda _names: non_adjacent_pairs(), b"no srdf")
+                      lambda _names, _others: non_adjacent_pairs(), b"no srdf")
 
 
 def load_xarm7(urdf_path: str | Path | None = None,
