@@ -13,7 +13,6 @@ import json
 import platform
 import time
 from collections.abc import Callable
-from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -22,8 +21,7 @@ import pybullet as pb
 from smmdesign.environment import Environment, HalfSpace
 from smmdesign.environment.transforms import quaternion_xyzw
 from smmdesign.metric import MetricSettings, SmmSettings, evaluate_design
-from smmdesign.robot import Robot, ToolSettings, load_xarm7
-from smmdesign.robot.dh import PANDA_DH, PANDA_JOINT_LIMITS, modified_dh_frames
+from smmdesign.robot import Robot, ToolSettings, load_robot, load_xarm7
 from smmdesign.robot.reference import PyBulletArm
 from smmdesign.smm import SMM, compute_smm_batch
 from smmdesign.smm.continuation import trace_smm
@@ -115,7 +113,9 @@ def smm_throughput(robot: Robot, n_targets: int, seed: int = 0) -> dict[str, flo
 def continuation_speed(robot: Robot, n_targets: int, seed: int = 1) -> dict[str, float]:
     """Generate + Filter per target [ms]: continuation tracer and closed form on the same
     random reachable poses (FK of in-limit configurations) in the same run, how often their
-    component counts agree, and the tracer alone (Generate) on the xArm7 and the Panda."""
+    component counts agree, the tracer alone (Generate) on the xArm7 and the Panda, and
+    Generate + Filter (self-collision; method auto = continuation) on the packaged Panda and
+    iiwa7 with their default tool points."""
     rng = np.random.default_rng(seed)
     poses = robot.fk(robot.random_configurations(n_targets, rng))
     compute_smm_batch(robot, poses[:2], method="continuation")  # compile
@@ -127,18 +127,31 @@ def continuation_speed(robot: Robot, n_targets: int, seed: int = 1) -> dict[str,
         np.maximum.at(c, smm.target, smm.component + 1)
     flange = robot.link_poses(robot.random_configurations(n_targets, rng))[:, 7]
     t_trace, _ = _median_time(lambda: trace_smm(robot.parent_to_joint, flange, 0.02), 3)
-    # The Panda's chain (modified DH; no collision model here, so Generate only).
-    panda = replace(robot, parent_to_joint=modified_dh_frames(**PANDA_DH),
-                    joint_limits=PANDA_JOINT_LIMITS)
-    flange_p = panda.link_poses(panda.random_configurations(n_targets, rng))[:, 7]
-    t_panda, _ = _median_time(lambda: trace_smm(panda.parent_to_joint, flange_p, 0.02), 3)
-    return {"continuation_ms_per_target": 1e3 * t_cont / n_targets,
-            "closed_form_ms_per_target": 1e3 * t_cf / n_targets,
-            "continuation_trace_ms_per_target": 1e3 * t_trace / n_targets,
-            "continuation_trace_ms_per_target_panda": 1e3 * t_panda / n_targets,
-            "continuation_targets": n_targets,
-            "continuation_samples_per_target": len(cont) / n_targets,
-            "continuation_component_counts_equal": float(np.mean(counts[0] == counts[1]))}
+    out = {"continuation_ms_per_target": 1e3 * t_cont / n_targets,
+           "closed_form_ms_per_target": 1e3 * t_cf / n_targets,
+           "continuation_trace_ms_per_target": 1e3 * t_trace / n_targets,
+           "continuation_targets": n_targets,
+           "continuation_samples_per_target": len(cont) / n_targets,
+           "continuation_component_counts_equal": float(np.mean(counts[0] == counts[1]))}
+    for name in ("panda", "iiwa7"):
+        t_arm, t_gen, samples = _packaged_arm_speed(name, n_targets, rng)
+        out[f"continuation_ms_per_target_{name}"] = t_arm
+        out[f"continuation_samples_per_target_{name}"] = samples
+        if name == "panda":
+            out["continuation_trace_ms_per_target_panda"] = t_gen
+    return out
+
+
+def _packaged_arm_speed(name: str, n_targets: int, rng: np.random.Generator
+                        ) -> tuple[float, float, float]:
+    """Generate + Filter and the tracer alone [ms per target], and samples per target, on
+    the packaged arm `name` (default tool point) at FK poses of in-limit configurations."""
+    arm = load_robot(name)
+    q = arm.random_configurations(n_targets, rng)
+    poses, flange = arm.fk(q), arm.link_poses(q)[:, 7]
+    t_smm, smm = _median_time(lambda: compute_smm_batch(arm, poses), 3)
+    t_gen, _ = _median_time(lambda: trace_smm(arm.parent_to_joint, flange, 0.02), 3)
+    return 1e3 * t_smm / n_targets, 1e3 * t_gen / n_targets, len(smm) / n_targets
 
 
 def run(quick: bool = False) -> dict[str, Any]:
