@@ -127,8 +127,8 @@ def test_smm_reproduces_poses_and_finds_the_generating_configuration(arm):
 
 @pytest.mark.slow
 def test_smm_finds_300_generating_configurations(arm):
-    """The issue's proof per robot: 300 poses (~3 s for the xArm7's closed form, ~9 s for the
-    Panda's continuation, most of it the numpy FK of every sample)."""
+    """The issue's proof per robot on 300 poses (6-9 s each on one core, most of it the numpy
+    FK of every sample)."""
     _check_smm(arm, N_SMM, seed=2026)
 
 

@@ -154,7 +154,7 @@ def write_viewer(output: str | Path, cache_path: str | Path, taskset_path: str |
         output: HTML path, written atomically; one file, plotly.js embedded.
         cache_path: The design's SMM cache on the task set.
         taskset_path: The task set (pepper frames P, C).
-        robot: The arm model (`smmdesign.robot.load_xarm7(urdf, tool_offset)`): link poses,
+        robot: The arm model (`smmdesign.robot.load_robot(name_or_urdf, tool_offset)`): link poses,
             tool offset and URDF (visual meshes).
         ridge: The canopy (default: the paper's).
         title: Page title (e.g. the method and ρ).
