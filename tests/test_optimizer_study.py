@@ -69,7 +69,8 @@ def test_merge_refuses_missing_or_foreign_shards(tmp_path: Path) -> None:
                                                               "success_rate")}
         values["shoulders_feasible"] = np.ones(len(designs), bool)
         paths.append(tmp_path / f"{k}.h5")
-        write_landscape(paths[-1], space, settings.step_for(space).tolist(), designs, values, {"a": 1}, n, k, 3)
+        write_landscape(paths[-1], space, settings.step_for(space).tolist(), designs, values,
+                        {"a": 1}, n, k, 3)
     merged = merge_shards(paths[::-1])
     assert len(merged["rho"]) == n and merged["md"][0] == 0.0 and merged["md"][-1] == 2.0
     with pytest.raises(ArtifactError, match="not 0..2"):

@@ -46,6 +46,11 @@ class RobotDescription:
     srdf: str
     tool_offset: tuple[float, float, float]
 
+    @property
+    def path(self) -> Path:
+        """The packaged URDF file."""
+        return packaged_file(self.urdf)
+
 
 ROBOTS: dict[str, RobotDescription] = {
     "xarm7": RobotDescription("xarm7.urdf", "xarm7.srdf", (0.0, 0.0, 0.172)),

@@ -5,11 +5,12 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from smmdesign.errors import ConfigError
 from smmdesign.robot.model import Robot
-from smmdesign.robot.registry import ROBOT_NAMES, default_tool_offset, load_robot
+from smmdesign.robot.registry import ROBOT_NAMES, ROBOTS, default_tool_offset, load_robot
 from smmdesign.robot.tool import ToolSettings
 
 
@@ -79,6 +80,11 @@ class RobotSettings:
         return cls(urdf=urdf, name=name,
                    tool_offset=None if offset is None else tuple(offset),  # type: ignore[arg-type]
                    tools=None if tools.pepper is None and tools.peduncle is None else tools)
+
+    @property
+    def urdf_path(self) -> Path:
+        """The URDF file: `urdf`, or the named robot's packaged one (what renders draw)."""
+        return Path(self.urdf) if self.urdf is not None else ROBOTS[self.name].path
 
     def load(self) -> Robot:
         """The robot model (PyBullet-read tables): robot.registry.load_robot."""

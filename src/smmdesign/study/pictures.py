@@ -39,7 +39,7 @@ def render(robot: RobotSettings, environment: Environment, settings: RenderSetti
     scene = design_scene(bases, q, P, C, pair,
                          ridge_geometry(environment.ridge), environment.ground, obstacles,
                          robot.tool_offset)
-    write_design_render(output, scene, settings.width, settings.height, urdf=robot.urdf,
+    write_design_render(output, scene, settings.width, settings.height, urdf=robot.urdf_path,
                         inset=settings.inset)
     log.info("render: pair %d of %s -> %s", pair, design, output)
 
@@ -63,7 +63,7 @@ def smm_figure(robot: RobotSettings, environment: Environment, settings: RenderS
     pair = write_smm_figure(figure, smm, title=method)
     write_ghost_render(ghosts, smm, taskset, pair=pair, n=settings.ghosts,
                        ridge=ridge_geometry(environment.ridge), tool_offset=robot.tool_offset,
-                       width=settings.width, height=settings.height, urdf=robot.urdf)
+                       width=settings.width, height=settings.height, urdf=robot.urdf_path)
     log.info("smm figure of %s: pair %d -> %s, %s", method, pair, figure, ghosts)
 
 
