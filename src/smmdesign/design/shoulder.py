@@ -4,8 +4,8 @@ Each arm's immobile part is what does not move whatever the joint angles: the ba
 (link 0) plus one q1-invariant capsule along the joint-1 axis from the base origin to the shoulder
 point S (link 2's origin projected on axis 1: the xArm7's origin of links 1 and 2, where axes
 1, 2, 3 meet), as thick as link 1's thickest capsule. A design whose immobile parts touch the
-ridge, the ground or each other has tau = 0 (paper Sec. III). Any parameterization: every arm's immobile part is checked against the
-environment, and every two arms' against each other.
+ridge, the ground or each other has tau = 0 (paper Sec. III). Any parameterization: every
+arm's immobile part is checked against the environment, and every two arms' against each other.
 """
 
 from __future__ import annotations
