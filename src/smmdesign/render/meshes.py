@@ -1,10 +1,12 @@
-"""The arm's visual meshes as numpy triangle meshes: read from the URDF's STL files, decimated.
+"""The arm's visual meshes as numpy triangle meshes: read from the URDF's STL or OBJ files (in
+the package, or in pybullet_data for the packaged Panda and iiwa), decimated.
 
 Used by the offline viewer, which draws them itself (PyBullet draws them for the renders).
 """
 
 from __future__ import annotations
 
+import re
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -30,6 +32,56 @@ def read_stl(path: str | Path) -> Mesh:
     return vertices, inverse.reshape(-1, 3)
 
 
+def read_obj(path: str | Path) -> Mesh:
+    """A Wavefront OBJ file's geometry as (vertices (V, 3), faces (F, 3)); polygons are split
+    into triangle fans, texture and normal indices ignored."""
+    vertices: list[list[float]] = []
+    faces: list[list[int]] = []
+    for line in Path(path).read_text(errors="replace").splitlines():
+        parts = line.split()
+        if not parts:
+            continue
+        if parts[0] == "v":
+            vertices.append([float(v) for v in parts[1:4]])
+        elif parts[0] == "f":
+            idx = [int(p.split("/")[0]) for p in parts[1:]]
+            idx = [i - 1 if i > 0 else len(vertices) + i for i in idx]
+            faces += [[idx[0], idx[k], idx[k + 1]] for k in range(1, len(idx) - 1)]
+    if not vertices or not faces:
+        raise RobotModelError(f"OBJ file {str(path)!r} has no triangles")
+    return np.array(vertices, float), np.array(faces, int)
+
+
+def read_mesh(path: str | Path) -> Mesh:
+    """An STL or OBJ mesh file (by its suffix)."""
+    suffix = Path(path).suffix.lower()
+    if suffix == ".stl":
+        return read_stl(path)
+    if suffix == ".obj":
+        return read_obj(path)
+    raise RobotModelError(f"mesh {str(path)!r}: only .stl and .obj meshes are read")
+
+
+def _rpy_matrix(rpy: list[float]) -> np.ndarray:
+    """URDF rpy (fixed axes x, then y, then z) -> rotation matrix."""
+    (cr, sr), (cp, sp), (cy, sy) = ((np.cos(a), np.sin(a)) for a in rpy)
+    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
+    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
+    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+    return rz @ ry @ rx
+
+
+def _mesh_file(urdf: Path, filename: str) -> Path:
+    """A URDF mesh filename as a path: relative to the URDF, or inside pybullet_data."""
+    from smmdesign.robot.pybullet_meshes import PYBULLET_DATA_URI
+
+    if filename.startswith(PYBULLET_DATA_URI):
+        import pybullet_data
+
+        return Path(pybullet_data.getDataPath()) / filename[len(PYBULLET_DATA_URI):]
+    return urdf.parent / filename
+
+
 def decimate(mesh: Mesh, cell: float) -> Mesh:
     """Vertex clustering: vertices in one cubic cell of size `cell` [m] merge into their mean;
     degenerate and duplicate faces are dropped."""
@@ -51,25 +103,27 @@ def decimate(mesh: Mesh, cell: float) -> Mesh:
 def link_meshes(urdf: str | Path | None = None, cell: float = 0.004) -> list[Mesh | None]:
     """The visual mesh of each link (base, links 1-7) in its link frame, decimated to `cell`.
 
-    Mesh paths are read from the URDF's `<visual><geometry><mesh filename>` (relative to the
-    URDF; only the first visual of a link, with identity origin and no scale, is supported).
-    A link without a mesh visual gives None.
+    Mesh paths are read from the URDF's `<visual><geometry><mesh filename scale>` (relative to
+    the URDF, or `package://pybullet_data/...`), placed by the visual's `<origin>`; only the
+    first visual of a link is used. A link without a mesh visual gives None.
     """
     path = Path(urdf) if urdf is not None else default_urdf()
-    root = ET.parse(path).getroot()
+    text = re.sub(r"<!--.*?-->", "", path.read_text(), flags=re.S)  # lenient about comments
+    root = ET.fromstring(text)
     out: list[Mesh | None] = []
     for link in root.findall("link"):
         mesh = link.find("visual/geometry/mesh")
         if mesh is None:
             out.append(None)
             continue
+        vertices, faces = read_mesh(_mesh_file(path, mesh.get("filename", "")))
+        vertices = vertices * np.array([float(v) for v in mesh.get("scale", "1 1 1").split()])
         origin = link.find("visual/origin")
-        if origin is not None and (any(float(v) != 0 for v in origin.get("xyz", "0 0 0").split())
-                                   or any(float(v) != 0
-                                          for v in origin.get("rpy", "0 0 0").split())):
-            raise RobotModelError(f"link {link.get('name')!r}: visual origins are not supported")
-        file = path.parent / mesh.get("filename", "")
-        out.append(decimate(read_stl(file), cell))
+        if origin is not None:
+            rot = _rpy_matrix([float(v) for v in origin.get("rpy", "0 0 0").split()])
+            vertices = vertices @ rot.T + np.array([float(v) for v in
+                                                    origin.get("xyz", "0 0 0").split()])
+        out.append(decimate((vertices, faces), cell))
     return out[:8]
 
 

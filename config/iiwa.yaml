@@ -1,0 +1,22 @@
+# The pepper study with two KUKA LBR iiwa arms in the paper's dual-arm mount.
+#   snakemake --cores 2 --configfile config/iiwa.yaml       # -> results/iiwa/
+# Only the keys that differ from config/config.yaml. The arm is the packaged description made
+# from pybullet_data's kuka_iiwa/model.urdf (smmdesign.robot.load_robot("iiwa7")); that model's
+# link lengths are the LBR iiwa 14 R820's (0.36/0.42/0.40 m), not the iiwa 7 R800's. Its SMMs
+# come from the continuation tracer (the closed form is the xArm7's).
+
+results: results/iiwa
+
+robot:
+  name: iiwa7
+  tool_offset: null               # the iiwa's default: flange 0.045 m + Robotiq 2F-85 TCP 0.174 m
+  tools: null                     # point tools (the tool models are xArm geometry)
+
+study:                            # a smaller optimizer study than the xArm7's (time)
+  budgets:
+    - {n_particles: 30, iterations: 10}
+    - {n_particles: 30, iterations: 25}
+  seeds: [0, 1, 2]
+
+fidelity:
+  enabled: false                  # it scores the paper's xArm7 designs
