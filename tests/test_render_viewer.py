@@ -93,3 +93,35 @@ def test_viewer_is_self_contained_and_a_headless_browser_draws_it(tiny, tmp_path
     r, g, b = plot[..., 0], plot[..., 1], plot[..., 2]
     assert ((b > r + 60) & (b > g + 30)).sum() > 200  # arm 0's blue base
     assert ((r > g + 60) & (r > b + 60)).sum() > 20  # peppers
+
+
+@pytest.mark.parametrize("robot_name", ["panda", "iiwa7"])
+def test_packaged_arm_meshes_match_pybullets_reading(robot_name: str) -> None:
+    """OBJ meshes in pybullet_data: our reader's vertices span the same box as PyBullet's own
+    reading of the same file (getMeshData of a mesh collision body: Bullet's convex hull of it,
+    whose vertices it moves by up to 2e-5 m; tolerance 1e-4 m)."""
+    import pybullet as pb
+
+    from smmdesign.render.meshes import _mesh_file, read_mesh
+    from smmdesign.robot.settings import RobotSettings
+
+    urdf = RobotSettings(name=robot_name, tool_offset=None).urdf_path
+    meshes = link_meshes(urdf, cell=0.0)
+    assert all(m is not None and len(m[1]) > 50 for m in meshes)
+    text = urdf.read_text()
+    files = re.findall(r'<visual>.*?filename="([^"]+)"', text, flags=re.S)[:3]
+    client = pb.connect(pb.DIRECT)
+    try:
+        for name in files:
+            path = _mesh_file(urdf, name)
+            shape = pb.createCollisionShape(pb.GEOM_MESH, fileName=str(path),
+                                            physicsClientId=client)
+            body = pb.createMultiBody(0, shape, physicsClientId=client)
+            n, vertices = pb.getMeshData(body, -1, physicsClientId=client)
+            ours, faces = read_mesh(path)
+            theirs = np.asarray(vertices, float)
+            assert n > 0 and faces.max() < len(ours)
+            np.testing.assert_allclose(ours.min(0), theirs.min(0), atol=1e-4)
+            np.testing.assert_allclose(ours.max(0), theirs.max(0), atol=1e-4)
+    finally:
+        pb.disconnect(client)
