@@ -38,6 +38,26 @@ def test_round_trip_keeps_every_sample(cache_file, robot_tool):
     assert not list(path.parent.glob("*.tmp"))
 
 
+def test_one_arm_cache_and_per_arm_tool_hashes(tmp_path, robot):
+    from smmdesign.design import TableMount
+    from smmdesign.robot.tool import ToolSettings, attach_tool
+
+    tasks = generate_taskset(Ridge(), 3, seed=4)
+    settings, tools = SmmSettings(2.0, 0.1), ToolSettings()
+    rho = np.array([0.3, 0.0, 0.3, 20.0])
+    ev = evaluate_design(robot, rho, tasks.P, tasks.C, Environment(), settings, record=True,
+                         tools=tools, parameterization=TableMount())
+    write_smm_cache(tmp_path / "t.h5", ev, rho, settings, robot, TableMount())
+    data = read_smm_cache(tmp_path / "t.h5")
+    assert [k for k in data if k.startswith("arm")] == ["arm0"]
+    assert data["attrs"]["parameterization"] == "table" and data["attrs"]["n_arms"] == 1
+    assert list(data["attrs"]["design_fields"]) == ["x", "y", "z", "tilt_deg"]
+    assert data["arm0"]["attrs"]["reaches"] == "P"
+    # arm 0 reaches P: it carries the pepper tool, and its hash is the tool-carrying model's
+    assert data["arm0"]["attrs"]["model_hash"] == attach_tool(robot, tools.pepper).model_hash
+    assert data["arm0"]["attrs"]["model_hash"] != robot.model_hash
+
+
 def test_refuses_incomplete_and_foreign_files(cache_file, tmp_path):
     path, _ = cache_file
     bad = tmp_path / "bad.h5"

@@ -110,6 +110,7 @@ class DesignEvaluation:
     compatible_fraction: np.ndarray | None = None  # (N,) weighted; NaN when arm_arm off
     paper_success_rate: float | None = None  # the paper's per-arm success rate
     arm_targets: tuple[str, ...] = ("P", "C")  # the target each arm reaches
+    arm_model_hashes: tuple[str, ...] = ()  # model hash of each arm with its tool
 
     def objective(self, metric: str) -> float:
         """τ/N for metric 'MD' or 'M'."""
@@ -175,7 +176,8 @@ def evaluate_design(robot: Robot, rho: np.ndarray, P: np.ndarray, C: np.ndarray,
                                 np.zeros((n, n_arms)), np.zeros((n, n_arms)),
                                 np.zeros((n, n_arms), bool), np.full((n, n_arms, 7), np.nan),
                                 bases, None, arm_arm, np.zeros(n, bool),
-                                np.zeros(n) if arm_arm else np.full(n, np.nan), 0.0, labels)
+                                np.zeros(n) if arm_arm else np.full(n, np.nan), 0.0, labels,
+                                tuple(r.model_hash for r in robots))
     smms = []
     for arm_robot, base, targets in zip(robots, bases,
                                         assignment.targets_per_arm(P, C, param.targets),
@@ -208,4 +210,5 @@ def evaluate_design(robot: Robot, rho: np.ndarray, P: np.ndarray, C: np.ndarray,
         shoulders_feasible=True, pair_md=pair_md, pair_m=pair_m, target_md=md, target_m=m,
         reachable=reach, best_q=best, base_in_world=bases,
         smm=tuple(smms) if record else None, arm_arm=arm_arm, pair_feasible=success,
-        compatible_fraction=fraction, paper_success_rate=paper_rate, arm_targets=labels)
+        compatible_fraction=fraction, paper_success_rate=paper_rate, arm_targets=labels,
+        arm_model_hashes=tuple(r.model_hash for r in robots))

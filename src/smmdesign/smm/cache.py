@@ -60,6 +60,9 @@ def write_smm_cache(path: str | Path, evaluation: Any, rho: np.ndarray, settings
         for arm, reaches in enumerate(ev.arm_targets):
             g = f.create_group(f"arm{arm}")
             g.attrs["reaches"] = reaches
+            hashes = getattr(ev, "arm_model_hashes", ())
+            if arm < len(hashes):  # the arm with its tool (robot_model_hash: the bare arm)
+                g.attrs["model_hash"] = hashes[arm]
             g["base_in_world"] = ev.base_in_world[arm]
             g["target_md"], g["target_m"] = ev.target_md[:, arm], ev.target_m[:, arm]
             g["target_reachable"] = ev.reachable[:, arm]
