@@ -120,8 +120,10 @@ def test_design_settings_defaults_and_errors():
     with pytest.raises(ConfigError, match=r"unknown keys \['pitch_deg'\].*'table'"):
         DesignSettings.from_config({"parameterization": "table",
                                     "space": {"pitch_deg": {"min": 0, "max": 5, "step": 5}}})
-    with pytest.raises(ConfigError, match="'design.expert'.*missing"):
-        DesignSettings.from_config({"parameterization": "table", "expert": {"x": 0.2}})
+    partial = DesignSettings.from_config({"parameterization": "table", "expert": {"x": 0.2}})
+    np.testing.assert_array_equal(partial.expert, [0.2, 0.0, 0.3, 0.0])
+    with pytest.raises(ConfigError, match=r"'design.expert'.*unknown \['camber_deg'\]"):
+        DesignSettings.from_config({"parameterization": "table", "expert": {"camber_deg": 0}})
 
 
 def test_design_file_round_trip_keeps_the_parameterization(tmp_path):

@@ -41,7 +41,8 @@ class DesignSettings:
 
     @classmethod
     def from_config(cls, section: Mapping[str, Any] | None) -> DesignSettings:
-        """From the config section `design` (missing keys: the parameterization's defaults)."""
+        """From the config section `design`; a field missing from `space` or `expert` takes the
+        parameterization's default."""
         section = {} if section is None else dict(section)
         unknown = sorted(set(section) - {"parameterization", "space", "expert"})
         if unknown:
@@ -49,7 +50,7 @@ class DesignSettings:
                               "parameterization, space")
         param = make_parameterization(section.get("parameterization", DualArmMount.name))
         space = SearchSpace.from_config(section.get("space") or {}, param)
-        expert_map = section.get("expert") or param.default_expert
+        expert_map = {**param.default_expert, **(section.get("expert") or {})}
         try:
             expert = param.from_dict(expert_map)
         except ConfigError as exc:

@@ -432,9 +432,9 @@ properties:
         default: {}
       expert:
         description: >
-          The human expert's design E, one number per design field ([m] or [deg]); empty = the
-          parameterization's default (dual_arm: the paper's x 0.175, y 0.35, z 0.4, pitch 0,
-          camber 0).
+          The human expert's design E, one number per design field ([m] or [deg]); a field left
+          out takes the parameterization's default (dual_arm: the paper's x 0.175, y 0.35, z 0.4,
+          pitch 0, camber 0).
         type: object
         additionalProperties: {type: number}
         default: {}
