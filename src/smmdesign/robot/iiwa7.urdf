@@ -24,9 +24,9 @@
       <material name="Grey" />
     </visual>
     <collision>
-      <origin xyz="0.002349999999999998 -0.00485 0.04385" rpy="0.0 1.775259716429325 -0.6817536710106502" />
+      <origin xyz="-0.012100000000000003 0.0008000000000000001 0.0632" rpy="0.0 2.096236508647804 -0.06277455526732521" />
       <geometry>
-        <capsule radius="0.1468" length="0.2024214168510832" />
+        <capsule radius="0.1367" length="0.12161233490069995" />
       </geometry>
     </collision>
   </link>
@@ -44,15 +44,9 @@
       <material name="Blue" />
     </visual>
     <collision>
-      <origin xyz="0.0043 -0.0147 0.0557" rpy="0.0 0.26882826184200775 -1.5938691546850405" />
+      <origin xyz="0.0 -0.0123 0.1182" rpy="0.0 0.15014886183964646 -1.5792707001978672" />
       <geometry>
-        <capsule radius="0.0949" length="0.09791690354581278" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.00030000000000000165 -0.049 0.21345" rpy="0.0 1.6081452619855552 0.0035587038382162294" />
-      <geometry>
-        <capsule radius="0.0933" length="0.05623957681206359" />
+        <capsule radius="0.099" length="0.15777515647274767" />
       </geometry>
     </collision>
   </link>
@@ -70,15 +64,15 @@
       <material name="Blue" />
     </visual>
     <collision>
-      <origin xyz="-0.003349999999999999 -0.01325 0.066" rpy="0.0 1.5020801533742694 -0.06395208079687748" />
+      <origin xyz="-0.0010500000000000006 -0.0135 0.0561" rpy="0.0 1.6111958643394255 -0.0849874869239541" />
       <geometry>
-        <capsule radius="0.102" length="0.06116910985129667" />
+        <capsule radius="0.095" length="0.04951898625779813" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.0007999999999999995 0.1364 0.02135" rpy="0.0 1.4123930432072298 -1.4165542203465082" />
+      <origin xyz="0.0040999999999999995 0.12375 0.0221" rpy="0.0 1.3502332678093218 -1.531980880713433" />
       <geometry>
-        <capsule radius="0.0881" length="0.11601245622776893" />
+        <capsule radius="0.0911" length="0.0950730771564695" />
       </geometry>
     </collision>
   </link>
@@ -96,9 +90,9 @@
       <material name="Orange" />
     </visual>
     <collision>
-      <origin xyz="0.0017499999999999998 0.0103 0.03130000000000001" rpy="0.0 2.9895871194873993 -1.5119358249211767" />
+      <origin xyz="-5e-05 0.023549999999999998 0.12119999999999999" rpy="0.0 2.954593400777264 -1.5791063848076885" />
       <geometry>
-        <capsule radius="0.0834" length="0.37047176680551513" />
+        <capsule radius="0.0835" length="0.19418532385327167" />
       </geometry>
     </collision>
   </link>
@@ -116,9 +110,9 @@
       <material name="Blue" />
     </visual>
     <collision>
-      <origin xyz="9.999999999999996e-05 0.05975 0.0231" rpy="0.0 1.268711510139873 -1.5659724375360828" />
+      <origin xyz="0.00019999999999999998 0.05555 0.02555" rpy="0.0 1.3029885300619588 -1.5718182988458498" />
       <geometry>
-        <capsule radius="0.0841" length="0.2171346356526291" />
+        <capsule radius="0.0836" length="0.20293402868912844" />
       </geometry>
     </collision>
   </link>
@@ -136,15 +130,15 @@
       <material name="Blue" />
     </visual>
     <collision>
-      <origin xyz="0.0018 0.06335 0.1894" rpy="0.0 2.975325812070379 2.380982800229645" />
+      <origin xyz="-0.00015000000000000001 0.0094 0.0415" rpy="0.0 0.5669000930586353 1.5982619458592684" />
       <geometry>
-        <capsule radius="0.0627" length="0.05171315113198964" />
+        <capsule radius="0.0778" length="0.03390353963821477" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0001 0.02685 0.0416" rpy="0.0 1.0696378268273925 1.5820528869779453" />
+      <origin xyz="-0.0001 0.055150000000000005 0.1758" rpy="0.0 2.9322376932356895 -1.5707963267948966" />
       <geometry>
-        <capsule radius="0.0778" length="0.060777380660900486" />
+        <capsule radius="0.0561" length="0.08035452694154822" />
       </geometry>
     </collision>
   </link>
@@ -162,9 +156,9 @@
       <material name="Orange" />
     </visual>
     <collision>
-      <origin xyz="0.0017499999999999998 0.00885 -0.0039000000000000007" rpy="0.0 1.9951834978852097 1.5716964165608247" />
+      <origin xyz="-0.00055 0.009299999999999996 -0.0034999999999999996" rpy="0.0 2.0041149816583057 1.562599789044984" />
       <geometry>
-        <capsule radius="0.0847" length="0.1219149703686959" />
+        <capsule radius="0.0845" length="0.12098549499836747" />
       </geometry>
     </collision>
   </link>
@@ -182,9 +176,9 @@
       <material name="Grey" />
     </visual>
     <collision>
-      <origin xyz="-0.0004 -0.0001 0.0063" rpy="0.0 1.8157749899217615 3.141592653589793" />
+      <origin xyz="5e-05 -0.0001 0.0066" rpy="0.0 1.5707963267948966 -0.5880026035475675" />
       <geometry>
-        <capsule radius="0.0566" length="0.0008246211251235323" />
+        <capsule radius="0.0565" length="0.000360555127546399" />
       </geometry>
     </collision>
   </link>

@@ -16,21 +16,21 @@
       </material>
     </visual>
     <collision>
-      <origin xyz="-0.12535 0.0017999999999999995 0.02265" rpy="0.0 1.5834367887111782 1.676334932830423" />
+      <origin xyz="-0.1249 -0.02785 0.02075" rpy="0.0 1.2709406745726228 -1.558730547345713" />
       <geometry>
-        <capsule radius="0.0473" length="0.07120182581928641" />
+        <capsule radius="0.0708" length="0.06940158499630969" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.008549999999999999 -0.013200000000000003 0.1032" rpy="0.0 1.021821955802071 1.4415213227467536" />
+      <origin xyz="-0.00525 -0.00825 0.1286" rpy="0.0 1.6080622216756242 -1.843121175785926" />
       <geometry>
-        <capsule radius="0.0716" length="0.22460171415196278" />
+        <capsule radius="0.0632" length="0.11272967666058481" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.04485 0.027250000000000003 -0.00135" rpy="0.0 1.5733955547193854 -1.029188119803371" />
+      <origin xyz="0.03275 0.007949999999999999 -0.00015000000000000001" rpy="0.0 1.5790952436110868 -1.6135817017921992" />
       <geometry>
-        <capsule radius="0.0361" length="0.11541901922993454" />
+        <capsule radius="0.0434" length="0.15664874720214012" />
       </geometry>
     </collision>
   </link>
@@ -47,15 +47,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="-0.00125 -0.0563 0.0183" rpy="0.0 2.88192772564207 1.677531999444032" />
+      <origin xyz="-0.00015 -0.047599999999999996 0.0052" rpy="0.0 1.5484123569423254 1.5651993703135296" />
       <geometry>
-        <capsule radius="0.0826" length="0.010967679791095291" />
+        <capsule radius="0.0625" length="0.05361427048836904" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.00245 0.0133 -0.15635" rpy="0.0 2.561512677119195 -1.1071487177940904" />
+      <origin xyz="-0.00605 0.0021 -0.15865" rpy="0.0 3.01675242350816 -1.9173351912288383" />
       <geometry>
-        <capsule radius="0.0666" length="0.03957347596560099" />
+        <capsule radius="0.0686" length="0.030739225754725832" />
       </geometry>
     </collision>
   </link>
@@ -72,15 +72,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="0.0 0.005549999999999999 0.043949999999999996" rpy="0.0 0.01029682121272369 -1.849095985800008" />
+      <origin xyz="0.0001 0.00945 0.04565" rpy="0.0 0.0013793094702064883 -1.5707963267948966" />
       <geometry>
-        <capsule radius="0.0597" length="0.07070374813261317" />
+        <capsule radius="0.0598" length="0.07250006896548444" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.00020000000000000004 -0.15855 -0.0125" rpy="0.0 0.8604782267141702 -1.553202834345419" />
+      <origin xyz="0.00015000000000000001 -0.15789999999999998 -0.01305" rpy="0.0 0.8675932736684432 -1.5562624665045364" />
       <geometry>
-        <capsule radius="0.0633" length="0.1349538069118467" />
+        <capsule radius="0.0632" length="0.13530979269808965" />
       </geometry>
     </collision>
   </link>
@@ -99,21 +99,21 @@
       </material>
     </visual>
     <collision>
-      <origin xyz="-0.01435 -0.0059499999999999996 -0.09340000000000001" rpy="0.0 0.5731492562816464 -2.7453275404323634" />
+      <origin xyz="-0.0108 -0.00345 -0.0922" rpy="0.0 0.48872397861926614 -2.8311339655394643" />
       <geometry>
-        <capsule radius="0.0593" length="0.06736512450816075" />
+        <capsule radius="0.0598" length="0.05368472780968531" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.10830000000000001 0.0021999999999999997 0.0161" rpy="0.0 2.122128748686087 -0.0028735553090759973" />
+      <origin xyz="0.10355 -0.0013499999999999999 0.0198" rpy="0.0 2.330087834315887 -0.11108677441208065" />
       <geometry>
-        <capsule radius="0.0321" length="0.08170703764058516" />
+        <capsule radius="0.0309" length="0.07088822187077343" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.0891 0.09134999999999999 0.01125" rpy="0.0 2.17991029130231 -0.025739571571194844" />
+      <origin xyz="0.08910000000000001 0.0917 0.0115" rpy="0.0 2.185494779975333 -0.04073831801353157" />
       <geometry>
-        <capsule radius="0.051" length="0.09001277687084207" />
+        <capsule radius="0.051" length="0.0901662908186868" />
       </geometry>
     </collision>
   </link>
@@ -130,21 +130,21 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="-0.09209999999999999 0.095 -0.00375" rpy="0.0 1.7379963834164585 -2.018459506877337" />
+      <origin xyz="-0.08524999999999999 0.0935 -0.0007" rpy="0.0 1.6115260460683607 -1.7002060381905106" />
       <geometry>
-        <capsule radius="0.0601" length="0.05107494493389101" />
+        <capsule radius="0.0603" length="0.04420599506854246" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.02555 -0.0163 0.001" rpy="0.0 1.5753456259399685 0.6328099783833359" />
+      <origin xyz="0.0227 -0.01865 0.0012000000000000001" rpy="0.0 1.5602420503256638 0.7116314147698835" />
       <geometry>
-        <capsule radius="0.0311" length="0.08792593474055309" />
+        <capsule radius="0.0304" length="0.07580006596303199" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.0084 -0.011349999999999999 0.09245" rpy="0.0 1.6142467907164337 0.5765621626836921" />
+      <origin xyz="0.0084 -0.011300000000000001 0.09234999999999999" rpy="0.0 1.6142731609473604 0.5756269977603662" />
       <geometry>
-        <capsule radius="0.0511" length="0.08978563359469041" />
+        <capsule radius="0.0511" length="0.08973120973217735" />
       </geometry>
     </collision>
   </link>
@@ -161,15 +161,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="-0.00025 0.0605 0.00955" rpy="0.0 1.5920926023362048 1.5520015476723483" />
+      <origin xyz="-0.0008 0.0634 0.0031999999999999997" rpy="0.0 1.607701846041365 1.5480729659532555" />
       <geometry>
-        <capsule radius="0.0569" length="0.0798321990176896" />
+        <capsule radius="0.0549" length="0.07046616209217016" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="5.000000000000002e-05 0.0237 -0.2207" rpy="0.0 1.9998339478989913 -1.6258068486707835" />
+      <origin xyz="-0.0018 0.0301 -0.22835" rpy="0.0 1.911308279197669 -1.5258439310302445" />
       <geometry>
-        <capsule radius="0.0673" length="0.050000499997500024" />
+        <capsule radius="0.0641" length="0.06138281518470785" />
       </geometry>
     </collision>
   </link>
@@ -186,15 +186,9 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="0.0427 0.01025 0.0188" rpy="0.0 1.9465149364966892 -0.052451845235891095" />
+      <origin xyz="0.0516 0.0023 0.00295" rpy="0.0 1.7046053658216866 0.03651344474687643" />
       <geometry>
-        <capsule radius="0.0822" length="0.12917604267045807" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.1172 0.0582 -0.0027" rpy="0.0 0.0 0.0" />
-      <geometry>
-        <capsule radius="0.004" length="0.0" />
+        <capsule radius="0.0845" length="0.04422454069857593" />
       </geometry>
     </collision>
   </link>
@@ -211,15 +205,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="0.00315 -0.011200000000000002 0.07680000000000001" rpy="0.0 1.3283798280574823 -1.285023980800167" />
+      <origin xyz="0.0036000000000000003 -0.014000000000000002 0.07644999999999999" rpy="0.0 1.2192892293889106 -1.2101695101640955" />
       <geometry>
-        <capsule radius="0.0534" length="0.062487198689011494" />
+        <capsule radius="0.0536" length="0.05373015912874258" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.05855 0.0563 0.0857" rpy="0.0 1.5461610987737902 -0.8214970450778186" />
+      <origin xyz="0.05795 0.057499999999999996 0.08635" rpy="0.0 1.5924366305487005 -0.8171895687519248" />
       <geometry>
-        <capsule radius="0.0158" length="0.05683493643877857" />
+        <capsule radius="0.0144" length="0.06007778291515092" />
       </geometry>
     </collision>
   </link>
