@@ -19,7 +19,8 @@ Two sources of meshes and initial designs:
 
 Run: python tools/fit_capsules.py [MESH_DIR [LINK ...]]   (xArm7; default mesh dir
      src/smmdesign/robot/meshes/xarm7)
-     python tools/fit_capsules.py --robot panda|iiwa7 [--quick]
+     python tools/fit_capsules.py --robot panda|iiwa7 [--quick] [LINK ...]  (only these
+     links refitted, the others kept from tools/capsules/<robot>.json)
 """
 
 from __future__ import annotations
@@ -110,12 +111,13 @@ def capsule_boxes(segs: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, np.ndarr
 
 
 def fit_link(name: str, verts: np.ndarray, init: np.ndarray,
-             maxfev: int = 2500, h: float = 0.006,
-             pad: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
+             maxfev: int = 2500, h: float = 0.006, pad: float = 0.05,
+             excess_weight: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """Refine segments (K, 2, 3) from init; returns segments and radii (K,) [m].
 
     The union volume is counted on an h [m] grid over the vertices' bounding box, widened by
-    pad [m] on the sides that do not mate with a neighbour."""
+    pad [m] on the sides that do not mate with a neighbour; with excess_weight [m^2] > 0 the
+    capsules' protrusion beyond the box by more than FREE_EXCESS on those sides costs too."""
     pen = penalised_sides(name)
     lo = verts.min(axis=0) - np.where(pen[:3], pad, 0.0)
     hi = verts.max(axis=0) + np.where(pen[3:], pad, 0.0)
@@ -130,7 +132,12 @@ def fit_link(name: str, verts: np.ndarray, init: np.ndarray,
         union = np.any(d <= r[:, None], axis=0).sum() * h**3
         length = np.linalg.norm(segs[:, 1] - segs[:, 0], axis=-1)
         smooth = np.sum(np.pi * r**2 * length + 4 / 3 * np.pi * r**3)  # breaks grid plateaus
-        return float(union + 0.01 * smooth + RADIUS_WEIGHT * np.sum(r))
+        cost = float(union + 0.01 * smooth + RADIUS_WEIGHT * np.sum(r))
+        if excess_weight > 0.0:
+            clo, chi = capsule_boxes(segs, r)
+            excess = np.concatenate([verts.min(axis=0) - clo, chi - verts.max(axis=0)])
+            cost += excess_weight * float(np.sum(np.clip(excess[pen] - FREE_EXCESS, 0.0, None)))
+        return cost
 
     res = minimize(cost, np.asarray(init, dtype=float).ravel(), method="Powell",
                    options={"xtol": 2e-4, "ftol": 1e-10, "maxfev": maxfev})
@@ -161,6 +168,8 @@ def report(name: str, verts: np.ndarray, segs: np.ndarray, r: np.ndarray,
 
 # ---- any robot: automatic initial designs (pybullet_data sources, tools/robot_sources.py) -------
 GENERIC_PAD = 0.08  # [m] grid beyond the mesh box: protrusion up to this far is counted
+FREE_EXCESS = 0.02  # [m] protrusion beyond the mesh box allowed before EXCESS_WEIGHT applies
+EXCESS_WEIGHT = 0.05  # [m^2] cost per metre of protrusion beyond FREE_EXCESS, per box side
 K_TOLERANCE = 0.10  # keep the fewest capsules whose cost is within this fraction of the best
 
 
@@ -224,7 +233,8 @@ def fit_auto(name: str, verts: np.ndarray, child_origin: np.ndarray | None, maxf
     for k in (1, 2, 3):
         best_k = None
         for label, init in initial_designs(verts, k, child_origin):
-            segs, r = fit_link(name, verts, init, maxfev=maxfev, h=h, pad=GENERIC_PAD)
+            segs, r = fit_link(name, verts, init, maxfev=maxfev, h=h, pad=GENERIC_PAD,
+                               excess_weight=EXCESS_WEIGHT)
             keep = r > MARGIN + 1e-6  # a capsule that owns no vertex has radius MARGIN
             segs, r = segs[keep], r[keep]
             vol = union_fraction(samples, segs, r) * float(np.prod(box_hi - box_lo))
@@ -239,10 +249,12 @@ def fit_auto(name: str, verts: np.ndarray, child_origin: np.ndarray | None, maxf
     return segs, r, notes
 
 
-def fit_robot(robot: str, quick: bool = False) -> None:
-    """Fit every arm link of a tools/robot_sources.py robot; write tools/capsules/<robot>.json.
+def fit_robot(robot: str, quick: bool = False, only: list[str] | None = None) -> None:
+    """Fit every arm link (or those in `only`, keeping the others' fits) of a
+    tools/robot_sources.py robot; write tools/capsules/<robot>.json.
 
-    The base's -z side is its mounting face (MATING): protrusion below it is not counted.
+    Every side counts, the base's -z too: the shoulder check tests the base capsules against
+    the ground, so protrusion below the mounting face is not free.
     """
     import json
 
@@ -251,11 +263,20 @@ def fit_robot(robot: str, quick: bool = False) -> None:
     source = SOURCES[robot]
     meshes = collision_vertices(source)
     children = child_joint_origins(source)
-    MATING[source.links[0]] = "-z"
     maxfev, h = (300, 0.012) if quick else (1500, 0.008)
     rng = np.random.default_rng(0)
-    table, lines = {}, []
-    for name in source.links:
+    out = CAPSULE_DIR / f"{robot}.json"
+    table: dict[str, list] = {}
+    lines: list[str] = []
+    if only:
+        old = json.loads(out.read_text())
+        table = {n: c for n, c in old["links"].items() if n not in only}
+        current = ""
+        for line in old["report"]:  # a link's line, then its notes (indented)
+            current = current if line.startswith(" ") else line.split(" ")[0]
+            if current not in only:
+                lines.append(line)
+    for name in only or source.links:
         segs, r, notes = fit_auto(name, meshes[name], children.get(name), maxfev, h)
         lines.append(report(name, meshes[name], segs, r, rng))
         lines += [f"    {n}" for n in notes]
@@ -263,17 +284,19 @@ def fit_robot(robot: str, quick: bool = False) -> None:
         table[name] = [[s[0].tolist(), s[1].tolist(), float(ri)]
                        for s, ri in zip(segs, r, strict=True)]
     CAPSULE_DIR.mkdir(exist_ok=True)
-    out = CAPSULE_DIR / f"{robot}.json"
+    table = {n: table[n] for n in source.links}
     out.write_text(json.dumps({
         "robot": robot, "source": source.urdf, "margin_m": MARGIN,
-        "fit": {"maxfev": maxfev, "grid_m": h, "k_tolerance": K_TOLERANCE},
+        "fit": {"maxfev": maxfev, "grid_m": h, "k_tolerance": K_TOLERANCE, "pad_m": GENERIC_PAD,
+                "free_excess_m": FREE_EXCESS, "excess_weight_m2": EXCESS_WEIGHT},
         "links": table, "report": lines}, indent=1) + "\n")
     print(f"wrote {out}")
 
 
 def main() -> None:
     if len(sys.argv) > 1 and sys.argv[1] == "--robot":
-        fit_robot(sys.argv[2], quick="--quick" in sys.argv[3:])
+        links = [a for a in sys.argv[3:] if not a.startswith("--")]
+        fit_robot(sys.argv[2], quick="--quick" in sys.argv[3:], only=links or None)
         return
     here = Path(__file__).resolve().parents[1]
     mesh_dir = Path(sys.argv[1]) if len(sys.argv) > 1 else \

@@ -24,9 +24,15 @@
       <material name="Grey" />
     </visual>
     <collision>
-      <origin xyz="-0.012100000000000003 0.0008000000000000001 0.0632" rpy="0.0 2.096236508647804 -0.06277455526732521" />
+      <origin xyz="-0.01795 0.00855 -0.01135" rpy="0.0 0.4020607023161618 0.19911969607249788" />
       <geometry>
-        <capsule radius="0.1367" length="0.12161233490069995" />
+        <capsule radius="0.1388" length="0.058135961332036135" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.03645 0.00025 0.091" rpy="0.0 1.2368258712331233 -0.0014104363002675965" />
+      <geometry>
+        <capsule radius="0.1207" length="0.07504651890660885" />
       </geometry>
     </collision>
   </link>
@@ -44,9 +50,9 @@
       <material name="Blue" />
     </visual>
     <collision>
-      <origin xyz="0.0 -0.0123 0.1182" rpy="0.0 0.15014886183964646 -1.5792707001978672" />
+      <origin xyz="5e-05 -0.0083 0.12015" rpy="0.0 0.10326099608575373 -1.5636535911254832" />
       <geometry>
-        <capsule radius="0.099" length="0.15777515647274767" />
+        <capsule radius="0.1056" length="0.1358234883957852" />
       </geometry>
     </collision>
   </link>
@@ -64,15 +70,9 @@
       <material name="Blue" />
     </visual>
     <collision>
-      <origin xyz="-0.0010500000000000006 -0.0135 0.0561" rpy="0.0 1.6111958643394255 -0.0849874869239541" />
+      <origin xyz="0.00045 0.0694 0.02" rpy="0.0 1.8399184307307774 1.5700891133343005" />
       <geometry>
-        <capsule radius="0.095" length="0.04951898625779813" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0040999999999999995 0.12375 0.0221" rpy="0.0 1.3502332678093218 -1.531980880713433" />
-      <geometry>
-        <capsule radius="0.0911" length="0.0950730771564695" />
+        <capsule radius="0.0983" length="0.1466798213797658" />
       </geometry>
     </collision>
   </link>
@@ -90,9 +90,9 @@
       <material name="Orange" />
     </visual>
     <collision>
-      <origin xyz="-5e-05 0.023549999999999998 0.12119999999999999" rpy="0.0 2.954593400777264 -1.5791063848076885" />
+      <origin xyz="0.0003 0.01995 0.12665" rpy="0.0 2.93587543393841 -1.5544490092992584" />
       <geometry>
-        <capsule radius="0.0835" length="0.19418532385327167" />
+        <capsule radius="0.0839" length="0.17968878651713358" />
       </geometry>
     </collision>
   </link>
@@ -110,9 +110,9 @@
       <material name="Blue" />
     </visual>
     <collision>
-      <origin xyz="0.00019999999999999998 0.05555 0.02555" rpy="0.0 1.3029885300619588 -1.5718182988458498" />
+      <origin xyz="-0.0003 0.07415 0.021949999999999997" rpy="0.0 1.3306158647034112 -1.5655435845604502" />
       <geometry>
-        <capsule radius="0.0836" length="0.20293402868912844" />
+        <capsule radius="0.0834" length="0.15680312496886023" />
       </geometry>
     </collision>
   </link>
@@ -130,15 +130,15 @@
       <material name="Blue" />
     </visual>
     <collision>
-      <origin xyz="-0.00015000000000000001 0.0094 0.0415" rpy="0.0 0.5669000930586353 1.5982619458592684" />
+      <origin xyz="-0.0006 0.00885 0.043" rpy="0.0 0.6961428503534118 1.6463280368071507" />
       <geometry>
-        <capsule radius="0.0778" length="0.03390353963821477" />
+        <capsule radius="0.0795" length="0.02893181639648642" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0001 0.055150000000000005 0.1758" rpy="0.0 2.9322376932356895 -1.5707963267948966" />
+      <origin xyz="0.00105 0.060399999999999995 0.17864999999999998" rpy="0.0 3.0853501434048227 -1.085174233497428" />
       <geometry>
-        <capsule radius="0.0561" length="0.08035452694154822" />
+        <capsule radius="0.0655" length="0.07241450131016577" />
       </geometry>
     </collision>
   </link>
@@ -156,9 +156,9 @@
       <material name="Orange" />
     </visual>
     <collision>
-      <origin xyz="-0.00055 0.009299999999999996 -0.0034999999999999996" rpy="0.0 2.0041149816583057 1.562599789044984" />
+      <origin xyz="5e-05 -0.0008500000000000001 -0.00295" rpy="0.0 1.4574133196846444 1.5687259363784147" />
       <geometry>
-        <capsule radius="0.0845" length="0.12098549499836747" />
+        <capsule radius="0.0819" length="0.048612241256704054" />
       </geometry>
     </collision>
   </link>
@@ -176,9 +176,9 @@
       <material name="Grey" />
     </visual>
     <collision>
-      <origin xyz="5e-05 -0.0001 0.0066" rpy="0.0 1.5707963267948966 -0.5880026035475675" />
+      <origin xyz="5.000000000000002e-05 0.0 0.0134" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <capsule radius="0.0565" length="0.000360555127546399" />
+        <capsule radius="0.0576" length="0.0029" />
       </geometry>
     </collision>
   </link>

@@ -16,21 +16,21 @@
       </material>
     </visual>
     <collision>
-      <origin xyz="-0.1249 -0.02785 0.02075" rpy="0.0 1.2709406745726228 -1.558730547345713" />
+      <origin xyz="-0.08885 -0.021849999999999998 0.0158" rpy="0.0 1.3519712998931723 -0.8602580111082151" />
       <geometry>
-        <capsule radius="0.0708" length="0.06940158499630969" />
+        <capsule radius="0.0707" length="0.07554720378677163" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.00525 -0.00825 0.1286" rpy="0.0 1.6080622216756242 -1.843121175785926" />
+      <origin xyz="0.00014999999999999996 0.0010499999999999989 0.1262" rpy="0.0 1.5707963267948966 -1.755606738766751" />
       <geometry>
-        <capsule radius="0.0632" length="0.11272967666058481" />
+        <capsule radius="0.0606" length="0.10285144627082304" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.03275 0.007949999999999999 -0.00015000000000000001" rpy="0.0 1.5790952436110868 -1.6135817017921992" />
+      <origin xyz="0.0286 0.0053999999999999986 -0.0035" rpy="0.0 1.6892337443619725 -1.6963014070910554" />
       <geometry>
-        <capsule radius="0.0434" length="0.15664874720214012" />
+        <capsule radius="0.0495" length="0.13033096332031002" />
       </geometry>
     </collision>
   </link>
@@ -47,15 +47,21 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="-0.00015 -0.047599999999999996 0.0052" rpy="0.0 1.5484123569423254 1.5651993703135296" />
+      <origin xyz="-0.0002500000000000002 -0.0327 0.02645" rpy="0.0 1.5417605892159554 0.11135447388477715" />
       <geometry>
-        <capsule radius="0.0625" length="0.05361427048836904" />
+        <capsule radius="0.0474" length="0.07922386004228776" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.00605 0.0021 -0.15865" rpy="0.0 3.01675242350816 -1.9173351912288383" />
+      <origin xyz="-0.0019499999999999995 -0.09985 0.01125" rpy="0.0 1.5882109893122824 -0.02438540917271827" />
       <geometry>
-        <capsule radius="0.0686" length="0.030739225754725832" />
+        <capsule radius="0.045" length="0.028712889091834694" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0033 0.00445 -0.1585" rpy="0.0 3.119537406896278 1.5707963267948966" />
+      <geometry>
+        <capsule radius="0.0705" length="0.0136033084211158" />
       </geometry>
     </collision>
   </link>
@@ -72,15 +78,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="0.0001 0.00945 0.04565" rpy="0.0 0.0013793094702064883 -1.5707963267948966" />
+      <origin xyz="0.00055 0.0033 0.043800000000000006" rpy="0.0 0.005240578878171558 -0.5880026035475668" />
       <geometry>
-        <capsule radius="0.0598" length="0.07250006896548444" />
+        <capsule radius="0.0601" length="0.06880094476095514" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.00015000000000000001 -0.15789999999999998 -0.01305" rpy="0.0 0.8675932736684432 -1.5562624665045364" />
+      <origin xyz="-0.0006000000000000001 -0.15775 -0.005549999999999999" rpy="0.0 1.1883921960634811 -1.5634163869762236" />
       <geometry>
-        <capsule radius="0.0632" length="0.13530979269808965" />
+        <capsule radius="0.0642" length="0.029210614509112963" />
       </geometry>
     </collision>
   </link>
@@ -99,21 +105,15 @@
       </material>
     </visual>
     <collision>
-      <origin xyz="-0.0108 -0.00345 -0.0922" rpy="0.0 0.48872397861926614 -2.8311339655394643" />
+      <origin xyz="0.00055 -0.00165 -0.0843" rpy="0.0 0.08413741920137675 -2.5213431676069717" />
       <geometry>
-        <capsule radius="0.0598" length="0.05368472780968531" />
+        <capsule radius="0.0692" length="0.010236210236215341" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.10355 -0.0013499999999999999 0.0198" rpy="0.0 2.330087834315887 -0.11108677441208065" />
+      <origin xyz="0.08765 0.04145 0.005350000000000001" rpy="0.0 1.53888779911067 -1.5339579630091142" />
       <geometry>
-        <capsule radius="0.0309" length="0.07088822187077343" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.08910000000000001 0.0917 0.0115" rpy="0.0 2.185494779975333 -0.04073831801353157" />
-      <geometry>
-        <capsule radius="0.051" length="0.0901662908186868" />
+        <capsule radius="0.0619" length="0.040748374200696644" />
       </geometry>
     </collision>
   </link>
@@ -130,21 +130,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="-0.08524999999999999 0.0935 -0.0007" rpy="0.0 1.6115260460683607 -1.7002060381905106" />
+      <origin xyz="-0.08175 0.08485000000000001 0.00025" rpy="0.0 1.5651618458469814 -1.497481638691626" />
       <geometry>
-        <capsule radius="0.0603" length="0.04420599506854246" />
+        <capsule radius="0.0674" length="0.017747957628978052" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.0227 -0.01865 0.0012000000000000001" rpy="0.0 1.5602420503256638 0.7116314147698835" />
+      <origin xyz="4.9999999999999914e-05 0.004 0.03365" rpy="0.0 0.06904659021947743 -0.23783592745745086" />
       <geometry>
-        <capsule radius="0.0304" length="0.07580006596303199" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0084 -0.011300000000000001 0.09234999999999999" rpy="0.0 1.6142731609473604 0.5756269977603662" />
-      <geometry>
-        <capsule radius="0.0511" length="0.08973120973217735" />
+        <capsule radius="0.0646" length="0.04921727339054857" />
       </geometry>
     </collision>
   </link>
@@ -161,15 +155,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="-0.0008 0.0634 0.0031999999999999997" rpy="0.0 1.607701846041365 1.5480729659532555" />
+      <origin xyz="-0.0 0.06420000000000001 0.0020499999999999997" rpy="0.0 1.606987414097833 1.5707963267948966" />
       <geometry>
-        <capsule radius="0.0549" length="0.07046616209217016" />
+        <capsule radius="0.0557" length="0.058038004789965" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0018 0.0301 -0.22835" rpy="0.0 1.911308279197669 -1.5258439310302445" />
+      <origin xyz="-0.00215 0.03645 -0.23015" rpy="0.0 1.74877128979695 -1.5117179754659422" />
       <geometry>
-        <capsule radius="0.0641" length="0.06138281518470785" />
+        <capsule radius="0.0637" length="0.07399587826358979" />
       </geometry>
     </collision>
   </link>
@@ -186,9 +180,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="0.0516 0.0023 0.00295" rpy="0.0 1.7046053658216866 0.03651344474687643" />
+      <origin xyz="0.04425 -0.00605 0.004050000000000001" rpy="0.0 1.6565724434855686 -0.20352776506867304" />
       <geometry>
-        <capsule radius="0.0845" length="0.04422454069857593" />
+        <capsule radius="0.0615" length="0.08987875166022279" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.08345 0.04795 9.999999999999994e-05" rpy="0.0 1.7223873988767286 -0.08028681528301666" />
+      <geometry>
+        <capsule radius="0.0519" length="0.02648811054039151" />
       </geometry>
     </collision>
   </link>
@@ -205,15 +205,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="0.0036000000000000003 -0.014000000000000002 0.07644999999999999" rpy="0.0 1.2192892293889106 -1.2101695101640955" />
+      <origin xyz="0.0002 -0.0029500000000000004 0.0775" rpy="0.0 1.5707963267948966 -1.6635526469830404" />
       <geometry>
-        <capsule radius="0.0536" length="0.05373015912874258" />
+        <capsule radius="0.0558" length="0.004318564576337836" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.05795 0.057499999999999996 0.08635" rpy="0.0 1.5924366305487005 -0.8171895687519248" />
+      <origin xyz="0.0597 0.0577 0.08665" rpy="0.0 1.5691168582612525 -0.7972740896090496" />
       <geometry>
-        <capsule radius="0.0144" length="0.06007778291515092" />
+        <capsule radius="0.0144" length="0.05954267377268173" />
       </geometry>
     </collision>
   </link>
