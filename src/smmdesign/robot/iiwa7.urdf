@@ -24,15 +24,9 @@
       <material name="Grey" />
     </visual>
     <collision>
-      <origin xyz="-0.01795 0.00855 -0.01135" rpy="0.0 0.4020607023161618 0.19911969607249788" />
+      <origin xyz="-0.019 0.0 0.06085" rpy="0.0 1.348625877679507 -3.1355686300736227" />
       <geometry>
-        <capsule radius="0.1388" length="0.058135961332036135" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.03645 0.00025 0.091" rpy="0.0 1.2368258712331233 -0.0014104363002675965" />
-      <geometry>
-        <capsule radius="0.1207" length="0.07504651890660885" />
+        <capsule radius="0.1398" length="0.03403718554757429" />
       </geometry>
     </collision>
   </link>
