@@ -34,7 +34,7 @@ ROBOT_DIR = Path(str(resources.files("smmdesign.robot")))
 SOURCES = {"panda": DATA / "franka_panda" / "panda.urdf",
            "iiwa7": DATA / "kuka_iiwa" / "model.urdf"}
 FK_TOL = 1e-12  # [m] and [-] (rotation matrix entries): our file vs the source, same PyBullet
-MIN_DEPTH = 0.002  # [m] every collision-mesh vertex at least this deep inside its capsules
+MIN_DEPTH = 0.0035  # [m] every mesh vertex this deep inside its capsules (fitted with 4 mm)
 
 
 def _load_module(name: str):
