@@ -24,9 +24,9 @@
       <material name="Grey" />
     </visual>
     <collision>
-      <origin xyz="0.002349999999999998 -0.00485 0.04385" rpy="0.0 1.775259716429325 -0.6817536710106502" />
+      <origin xyz="-0.019 0.0 0.06085" rpy="0.0 1.348625877679507 -3.1355686300736227" />
       <geometry>
-        <capsule radius="0.1468" length="0.2024214168510832" />
+        <capsule radius="0.1398" length="0.03403718554757429" />
       </geometry>
     </collision>
   </link>
@@ -44,15 +44,9 @@
       <material name="Blue" />
     </visual>
     <collision>
-      <origin xyz="0.0043 -0.0147 0.0557" rpy="0.0 0.26882826184200775 -1.5938691546850405" />
+      <origin xyz="5e-05 -0.0083 0.12015" rpy="0.0 0.10326099608575373 -1.5636535911254832" />
       <geometry>
-        <capsule radius="0.0949" length="0.09791690354581278" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.00030000000000000165 -0.049 0.21345" rpy="0.0 1.6081452619855552 0.0035587038382162294" />
-      <geometry>
-        <capsule radius="0.0933" length="0.05623957681206359" />
+        <capsule radius="0.1056" length="0.1358234883957852" />
       </geometry>
     </collision>
   </link>
@@ -70,15 +64,9 @@
       <material name="Blue" />
     </visual>
     <collision>
-      <origin xyz="-0.003349999999999999 -0.01325 0.066" rpy="0.0 1.5020801533742694 -0.06395208079687748" />
+      <origin xyz="0.00045 0.0694 0.02" rpy="0.0 1.8399184307307774 1.5700891133343005" />
       <geometry>
-        <capsule radius="0.102" length="0.06116910985129667" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0007999999999999995 0.1364 0.02135" rpy="0.0 1.4123930432072298 -1.4165542203465082" />
-      <geometry>
-        <capsule radius="0.0881" length="0.11601245622776893" />
+        <capsule radius="0.0983" length="0.1466798213797658" />
       </geometry>
     </collision>
   </link>
@@ -96,9 +84,9 @@
       <material name="Orange" />
     </visual>
     <collision>
-      <origin xyz="0.0017499999999999998 0.0103 0.03130000000000001" rpy="0.0 2.9895871194873993 -1.5119358249211767" />
+      <origin xyz="0.0003 0.01995 0.12665" rpy="0.0 2.93587543393841 -1.5544490092992584" />
       <geometry>
-        <capsule radius="0.0834" length="0.37047176680551513" />
+        <capsule radius="0.0839" length="0.17968878651713358" />
       </geometry>
     </collision>
   </link>
@@ -116,9 +104,9 @@
       <material name="Blue" />
     </visual>
     <collision>
-      <origin xyz="9.999999999999996e-05 0.05975 0.0231" rpy="0.0 1.268711510139873 -1.5659724375360828" />
+      <origin xyz="-0.0003 0.07415 0.021949999999999997" rpy="0.0 1.3306158647034112 -1.5655435845604502" />
       <geometry>
-        <capsule radius="0.0841" length="0.2171346356526291" />
+        <capsule radius="0.0834" length="0.15680312496886023" />
       </geometry>
     </collision>
   </link>
@@ -136,15 +124,15 @@
       <material name="Blue" />
     </visual>
     <collision>
-      <origin xyz="0.0018 0.06335 0.1894" rpy="0.0 2.975325812070379 2.380982800229645" />
+      <origin xyz="-0.0006 0.00885 0.043" rpy="0.0 0.6961428503534118 1.6463280368071507" />
       <geometry>
-        <capsule radius="0.0627" length="0.05171315113198964" />
+        <capsule radius="0.0795" length="0.02893181639648642" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0001 0.02685 0.0416" rpy="0.0 1.0696378268273925 1.5820528869779453" />
+      <origin xyz="0.00105 0.060399999999999995 0.17864999999999998" rpy="0.0 3.0853501434048227 -1.085174233497428" />
       <geometry>
-        <capsule radius="0.0778" length="0.060777380660900486" />
+        <capsule radius="0.0655" length="0.07241450131016577" />
       </geometry>
     </collision>
   </link>
@@ -162,9 +150,9 @@
       <material name="Orange" />
     </visual>
     <collision>
-      <origin xyz="0.0017499999999999998 0.00885 -0.0039000000000000007" rpy="0.0 1.9951834978852097 1.5716964165608247" />
+      <origin xyz="5e-05 -0.0008500000000000001 -0.00295" rpy="0.0 1.4574133196846444 1.5687259363784147" />
       <geometry>
-        <capsule radius="0.0847" length="0.1219149703686959" />
+        <capsule radius="0.0819" length="0.048612241256704054" />
       </geometry>
     </collision>
   </link>
@@ -182,9 +170,9 @@
       <material name="Grey" />
     </visual>
     <collision>
-      <origin xyz="-0.0004 -0.0001 0.0063" rpy="0.0 1.8157749899217615 3.141592653589793" />
+      <origin xyz="5.000000000000002e-05 0.0 0.0134" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <capsule radius="0.0566" length="0.0008246211251235323" />
+        <capsule radius="0.0576" length="0.0029" />
       </geometry>
     </collision>
   </link>

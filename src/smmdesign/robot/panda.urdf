@@ -16,21 +16,21 @@
       </material>
     </visual>
     <collision>
-      <origin xyz="-0.12535 0.0017999999999999995 0.02265" rpy="0.0 1.5834367887111782 1.676334932830423" />
+      <origin xyz="-0.0932 -0.0223 0.024650000000000002" rpy="0.0 1.3351655470896606 -0.978944627552631" />
       <geometry>
-        <capsule radius="0.0473" length="0.07120182581928641" />
+        <capsule radius="0.0699" length="0.0741037785811223" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.008549999999999999 -0.013200000000000003 0.1032" rpy="0.0 1.021821955802071 1.4415213227467536" />
+      <origin xyz="-0.0004499999999999999 -0.0017000000000000001 0.1261" rpy="0.0 1.5707963267948966 -1.7791848477654897" />
       <geometry>
-        <capsule radius="0.0716" length="0.22460171415196278" />
+        <capsule radius="0.0608" length="0.09812283118622292" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.04485 0.027250000000000003 -0.00135" rpy="0.0 1.5733955547193854 -1.029188119803371" />
+      <origin xyz="0.03005 0.006950000000000001 0.003" rpy="0.0 1.6219271922085112 -1.6549696753710617" />
       <geometry>
-        <capsule radius="0.0361" length="0.11541901922993454" />
+        <capsule radius="0.0461" length="0.13696327975044992" />
       </geometry>
     </collision>
   </link>
@@ -47,15 +47,21 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="-0.00125 -0.0563 0.0183" rpy="0.0 2.88192772564207 1.677531999444032" />
+      <origin xyz="-0.0002500000000000002 -0.0327 0.02645" rpy="0.0 1.5417605892159554 0.11135447388477715" />
       <geometry>
-        <capsule radius="0.0826" length="0.010967679791095291" />
+        <capsule radius="0.0474" length="0.07922386004228776" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.00245 0.0133 -0.15635" rpy="0.0 2.561512677119195 -1.1071487177940904" />
+      <origin xyz="-0.0019499999999999995 -0.09985 0.01125" rpy="0.0 1.5882109893122824 -0.02438540917271827" />
       <geometry>
-        <capsule radius="0.0666" length="0.03957347596560099" />
+        <capsule radius="0.045" length="0.028712889091834694" />
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0033 0.00445 -0.1585" rpy="0.0 3.119537406896278 1.5707963267948966" />
+      <geometry>
+        <capsule radius="0.0705" length="0.0136033084211158" />
       </geometry>
     </collision>
   </link>
@@ -72,15 +78,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="0.0 0.005549999999999999 0.043949999999999996" rpy="0.0 0.01029682121272369 -1.849095985800008" />
+      <origin xyz="0.00055 0.0033 0.043800000000000006" rpy="0.0 0.005240578878171558 -0.5880026035475668" />
       <geometry>
-        <capsule radius="0.0597" length="0.07070374813261317" />
+        <capsule radius="0.0601" length="0.06880094476095514" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.00020000000000000004 -0.15855 -0.0125" rpy="0.0 0.8604782267141702 -1.553202834345419" />
+      <origin xyz="-0.0006000000000000001 -0.15775 -0.005549999999999999" rpy="0.0 1.1883921960634811 -1.5634163869762236" />
       <geometry>
-        <capsule radius="0.0633" length="0.1349538069118467" />
+        <capsule radius="0.0642" length="0.029210614509112963" />
       </geometry>
     </collision>
   </link>
@@ -99,21 +105,15 @@
       </material>
     </visual>
     <collision>
-      <origin xyz="-0.01435 -0.0059499999999999996 -0.09340000000000001" rpy="0.0 0.5731492562816464 -2.7453275404323634" />
+      <origin xyz="0.00055 -0.00165 -0.0843" rpy="0.0 0.08413741920137675 -2.5213431676069717" />
       <geometry>
-        <capsule radius="0.0593" length="0.06736512450816075" />
+        <capsule radius="0.0692" length="0.010236210236215341" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.10830000000000001 0.0021999999999999997 0.0161" rpy="0.0 2.122128748686087 -0.0028735553090759973" />
+      <origin xyz="0.08765 0.04145 0.005350000000000001" rpy="0.0 1.53888779911067 -1.5339579630091142" />
       <geometry>
-        <capsule radius="0.0321" length="0.08170703764058516" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0891 0.09134999999999999 0.01125" rpy="0.0 2.17991029130231 -0.025739571571194844" />
-      <geometry>
-        <capsule radius="0.051" length="0.09001277687084207" />
+        <capsule radius="0.0619" length="0.040748374200696644" />
       </geometry>
     </collision>
   </link>
@@ -130,21 +130,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="-0.09209999999999999 0.095 -0.00375" rpy="0.0 1.7379963834164585 -2.018459506877337" />
+      <origin xyz="-0.08175 0.08485000000000001 0.00025" rpy="0.0 1.5651618458469814 -1.497481638691626" />
       <geometry>
-        <capsule radius="0.0601" length="0.05107494493389101" />
+        <capsule radius="0.0674" length="0.017747957628978052" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.02555 -0.0163 0.001" rpy="0.0 1.5753456259399685 0.6328099783833359" />
+      <origin xyz="4.9999999999999914e-05 0.004 0.03365" rpy="0.0 0.06904659021947743 -0.23783592745745086" />
       <geometry>
-        <capsule radius="0.0311" length="0.08792593474055309" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0084 -0.011349999999999999 0.09245" rpy="0.0 1.6142467907164337 0.5765621626836921" />
-      <geometry>
-        <capsule radius="0.0511" length="0.08978563359469041" />
+        <capsule radius="0.0646" length="0.04921727339054857" />
       </geometry>
     </collision>
   </link>
@@ -161,15 +155,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="-0.00025 0.0605 0.00955" rpy="0.0 1.5920926023362048 1.5520015476723483" />
+      <origin xyz="-0.0 0.06420000000000001 0.0020499999999999997" rpy="0.0 1.606987414097833 1.5707963267948966" />
       <geometry>
-        <capsule radius="0.0569" length="0.0798321990176896" />
+        <capsule radius="0.0557" length="0.058038004789965" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="5.000000000000002e-05 0.0237 -0.2207" rpy="0.0 1.9998339478989913 -1.6258068486707835" />
+      <origin xyz="-0.00215 0.03645 -0.23015" rpy="0.0 1.74877128979695 -1.5117179754659422" />
       <geometry>
-        <capsule radius="0.0673" length="0.050000499997500024" />
+        <capsule radius="0.0637" length="0.07399587826358979" />
       </geometry>
     </collision>
   </link>
@@ -186,15 +180,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="0.0427 0.01025 0.0188" rpy="0.0 1.9465149364966892 -0.052451845235891095" />
+      <origin xyz="0.04425 -0.00605 0.004050000000000001" rpy="0.0 1.6565724434855686 -0.20352776506867304" />
       <geometry>
-        <capsule radius="0.0822" length="0.12917604267045807" />
+        <capsule radius="0.0615" length="0.08987875166022279" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.1172 0.0582 -0.0027" rpy="0.0 0.0 0.0" />
+      <origin xyz="0.08345 0.04795 9.999999999999994e-05" rpy="0.0 1.7223873988767286 -0.08028681528301666" />
       <geometry>
-        <capsule radius="0.004" length="0.0" />
+        <capsule radius="0.0519" length="0.02648811054039151" />
       </geometry>
     </collision>
   </link>
@@ -211,15 +205,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="0.00315 -0.011200000000000002 0.07680000000000001" rpy="0.0 1.3283798280574823 -1.285023980800167" />
+      <origin xyz="0.0002 -0.0029500000000000004 0.0775" rpy="0.0 1.5707963267948966 -1.6635526469830404" />
       <geometry>
-        <capsule radius="0.0534" length="0.062487198689011494" />
+        <capsule radius="0.0558" length="0.004318564576337836" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.05855 0.0563 0.0857" rpy="0.0 1.5461610987737902 -0.8214970450778186" />
+      <origin xyz="0.0597 0.0577 0.08665" rpy="0.0 1.5691168582612525 -0.7972740896090496" />
       <geometry>
-        <capsule radius="0.0158" length="0.05683493643877857" />
+        <capsule radius="0.0144" length="0.05954267377268173" />
       </geometry>
     </collision>
   </link>
