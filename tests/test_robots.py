@@ -18,7 +18,7 @@ from smmdesign.smm.filter import XARM7_SELF_COLLISION_PAIRS, self_collision_clea
 from smmdesign.smm.generate import make_generator
 
 N_KIN = 300  # configurations for FK and Jacobian
-N_FILTER = 300  # configurations for the self-collision verdicts
+N_FILTER = 1500  # configurations per robot: enough that both verdicts occur (iiwa7: ~0.6 % collide)
 N_SMM = 300  # generating configurations per robot
 TIE = 1e-6  # clearances this close to contact [m] may get either verdict
 
