@@ -1,0 +1,81 @@
+"""One table comparing the studies of several arms (dev script; the README's three-arm table).
+
+For each results folder (a full run of config/config.yaml, config/panda.yaml, config/iiwa.yaml):
+- the optimizer study's MD runs at its largest budget (results/optimization/runs.csv, scored in
+  the study's model, by default the paper's: point tools, no arm-arm check, the same for every
+  arm): the best run's design and its train and held-out numbers, and the held-out SR* and MD*
+  as mean ± sd over the seeds;
+- the main table (results/evaluation/metrics.csv, the full model: arm-arm check on; the xArm7
+  with its tool models, the others with point tools): held-out SR* and MD* of the MD and MD-E
+  designs and of the expert's E.
+
+Run: python tools/compare_arms.py results results/panda results/iiwa > docs/arms.md
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import h5py
+import pandas as pd
+
+from smmdesign.evaluate.table import summarize
+
+
+def _robot_name(folder: Path) -> str:
+    """The arm (and the mount, if not the paper's) of a results folder, from an SMM cache."""
+    with h5py.File(folder / "smm" / "MD" / "train.h5", "r") as f:
+        name = str(f.attrs.get("robot_name", "xarm7"))
+        mount = str(f.attrs.get("parameterization", "dual_arm"))
+    return name if mount == "dual_arm" else f"{name} ({mount})"
+
+
+def _study_row(folder: Path) -> dict[str, str]:
+    runs = pd.read_csv(folder / "optimization" / "runs.csv")
+    md = runs[runs["metric"] == "MD"]
+    budgets = sorted(md["budget"].unique(),
+                     key=lambda b: int(b.split("x")[0]) * int(b.split("x")[1]))
+    top = md[md["budget"] == budgets[-1]]
+    best = top.loc[top["objective"].idxmax()]
+    fields = [c for c in runs.columns[6:] if not c.startswith(("train_", "heldout_"))]
+    rho = ", ".join(f"{best[f]:g}" for f in fields)
+    return {
+        "study": f"{budgets[-1]}, {len(top)} seeds",
+        "rho": f"({rho})",
+        "train": f"({best['train_md']:.4f}, {100 * best['train_success_rate']:.0f})",
+        "heldout_best": f"({best['heldout_md']:.4f}, {100 * best['heldout_success_rate']:.1f})",
+        "heldout_seeds": (f"{top['heldout_md'].mean():.4f} ± {top['heldout_md'].std(ddof=1):.4f}, "
+                          f"{100 * top['heldout_success_rate'].mean():.1f} ± "
+                          f"{100 * top['heldout_success_rate'].std(ddof=1):.1f}"),
+    }
+
+
+def _main_table(folder: Path) -> dict[str, str]:
+    summary = summarize(pd.read_csv(folder / "evaluation" / "metrics.csv"))
+    out = {}
+    for method in ("MD", "MD-E", "E"):
+        if method in summary.index:
+            row = summary.loc[method]
+            out[method] = f"({row.md_heldout:.4f}, {100 * row.sr_heldout:.1f})"
+    return out
+
+
+def compare(folders: list[Path]) -> str:
+    """The Markdown tables for the given results folders."""
+    lines = ["| arm | optimizer study | best MD design ρ* | (MD, SR) train | (MD*, SR*) held-out "
+             "| MD*, SR* over seeds |", "|---|---|---|---|---|---|"]
+    main = ["| arm | MD design (MD*, SR*) | MD-E design (MD*, SR*) | E (MD*, SR*) |",
+            "|---|---|---|---|"]
+    for folder in folders:
+        name = _robot_name(folder)
+        s = _study_row(folder)
+        lines.append(f"| {name} | {s['study']} | {s['rho']} | {s['train']} | "
+                     f"{s['heldout_best']} | {s['heldout_seeds']} |")
+        m = _main_table(folder)
+        main.append(f"| {name} | {m.get('MD', '–')} | {m.get('MD-E', '–')} | {m.get('E', '–')} |")
+    return "\n".join(lines + [""] + main) + "\n"
+
+
+if __name__ == "__main__":
+    sys.stdout.write(compare([Path(p) for p in sys.argv[1:]]))
