@@ -55,6 +55,32 @@ def test_dry_run(workdir: Path, extra: list[str]) -> None:
 
 
 @pytest.mark.slow  # runs snakemake
+@pytest.mark.parametrize(("study", "folder", "fields"), [
+    ("panda", "results/panda", ("x", "y", "z", "pitch_deg", "camber_deg")),
+    ("iiwa", "results/iiwa", ("x", "y", "z", "pitch_deg", "camber_deg")),
+    ("table", "results/table", ("x", "y", "z", "tilt_deg")),
+])
+def test_other_studies_schedule_everything_in_their_folder(workdir: Path, study: str,
+                                                           folder: str,
+                                                           fields: tuple[str, ...]) -> None:
+    """config/panda.yaml, iiwa.yaml, table.yaml: every rule but fidelity, into their folder."""
+    res = _snakemake(workdir, "-n", "--cores", "2", "--configfile", f"config/{study}.yaml")
+    assert res.returncode == 0, res.stderr
+    outputs = re.findall(r"^\s+output: (.+)$", res.stdout, flags=re.M)
+    files = [p.strip() for line in outputs for p in line.split(",")]
+    assert files and all(p.startswith(folder + "/") for p in files), files[:5]
+    jobs = {line.split()[0] for line in res.stdout.splitlines()
+            if len(line.split()) == 2 and line.split()[1].isdigit()}
+    assert {"pso_run", "landscape_shard", "baseline", "viewer", "smm"} <= jobs
+    assert not jobs & {"fidelity", "fidelity_job"}
+    from smmdesign.config import load_config
+    from smmdesign.design import DesignSettings
+
+    cfg = load_config(workdir / "config" / f"{study}.yaml")
+    assert DesignSettings.from_config(cfg["design"]).space.fields == fields
+
+
+@pytest.mark.slow  # runs snakemake
 def test_lint(workdir: Path) -> None:
     res = _snakemake(workdir, "--lint")
     assert res.returncode == 0, res.stdout + res.stderr

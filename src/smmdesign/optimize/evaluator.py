@@ -32,7 +32,7 @@ _PR_SET_PDEATHSIG = 1  # linux/prctl.h
 
 
 class Memo(Protocol):
-    """What run_pso needs from a cache: DesignCache satisfies it."""
+    """What the Evaluator needs from a cache: DesignCache satisfies it."""
 
     def get(self, rho: np.ndarray) -> dict[str, float] | None: ...
     def put(self, rho: np.ndarray, record: Mapping[str, Any]) -> None: ...
