@@ -27,14 +27,13 @@ render:
   width: 320                      # small pictures [px]
   height: 240
 
-fidelity:                         # two readings of two of the paper's designs
+fidelity:                         # one reading of two of the paper's designs
   paper_designs:
     - {name: MD, rho: {x: 0.3, y: 0.2, z: 0.5, pitch_deg: 90.0, camber_deg: 25.0},
        train: {md: 0.039, success_rate: 1.0}, heldout: {md: 0.0291, success_rate: 0.782}}
     - {name: B, rho: {x: 0.65, y: 0.44, z: 0.39, pitch_deg: 132.0, camber_deg: -1.0},
        train: {md: 0.035, success_rate: 0.65}, heldout: {md: 0.0298, success_rate: 0.609}}
-  variants:
-    - {name: default}
+  variants:                       # a variant with an override: tests/test_fidelity.py
     - {name: facing+full_axis, override: {tasks: {region: {side: facing}},
                                           environment: {ridge: {height_is: full_axis}}}}
 

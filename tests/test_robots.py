@@ -126,10 +126,12 @@ def test_smm_reproduces_poses_and_finds_the_generating_configuration(arm):
 
 
 @pytest.mark.slow
-def test_smm_finds_300_generating_configurations(arm):
+@pytest.mark.parametrize("name", ["panda", "iiwa7"])
+def test_smm_finds_300_generating_configurations(name):
     """The issue's proof per robot on 300 poses (6-9 s each on one core, most of it the numpy
-    FK of every sample)."""
-    _check_smm(arm, N_SMM, seed=2026)
+    FK of every sample). The xArm7's: tests/test_smm.py (500 configurations, within 0.02 rad)
+    and tests/test_continuation.py (300 poses, traced samples reproduce them to 1e-9)."""
+    _check_smm(load_robot(name), N_SMM, seed=2026)
 
 
 def test_named_robots_and_their_defaults():

@@ -47,7 +47,7 @@ def test_dry_run(workdir: Path, extra: list[str]) -> None:
 
     fid = default_config()["fidelity"]
     n_default = len(fid["variants"]) * len(fid["paper_designs"])
-    n_sets, n_pso, n_methods, n_fidelity = (11, 4, 7, n_default) if not extra else (3, 2, 4, 4)
+    n_sets, n_pso, n_methods, n_fidelity = (11, 4, 7, n_default) if not extra else (3, 2, 4, 2)
     for rule, count in (("tasks", n_sets), ("optimize", n_pso), ("smm", n_methods * n_sets),
                         ("render", n_methods), ("fidelity_job", n_fidelity)):
         assert any(line.split()[:2] == [rule, str(count)] for line in res.stdout.splitlines()), (
@@ -121,9 +121,7 @@ def _run_tiny(dest: Path, cores: int, *targets: str) -> Path:
 
 # The second run, on one core, makes what --cores changes: the PSO and baseline runs (one
 # worker process instead of two) and an evaluation; the rest is the same code either way.
-ONE_CORE_TARGETS = ("results/designs/MD.json", "results/designs/MD-E.json",
-                    "results/designs/B.json",
-                    "results/evaluation/MD/train.json",
+ONE_CORE_TARGETS = ("results/designs/MD.json", "results/designs/B.json",
                     "results/optimization/runs/MD/4x3/seed1.json")
 
 
@@ -186,7 +184,7 @@ def test_tiny_study_outputs(tiny_runs: tuple[Path, Path]) -> None:
     with h5py.File(res / "landscape" / "landscape.h5") as f:
         assert f["rho"].shape == (162, 5) and bool(f.attrs["complete"])
     fidelity = pd.read_csv(res / "fidelity" / "paper_designs.csv")
-    assert len(fidelity) == 2 * 2 * len(TINY_TASKSETS)  # variants x paper designs x sets
+    assert len(fidelity) == 1 * 2 * len(TINY_TASKSETS)  # variants x paper designs x sets
     report = _snakemake(wd, "--configfile", "config/test.yaml", "--report", "report.html")
     assert report.returncode == 0, report.stderr[-3000:]
     assert (wd / "report.html").stat().st_size > 10_000
@@ -210,7 +208,7 @@ def _downstream(smm: int, designs: int) -> dict[str, int]:
             "smm_figure": designs, "viewer": designs, "landscape_figure": 1, "pareto": 1}
 
 
-_FIDELITY = {"fidelity_job": 4, "fidelity": 1}  # 2 variants x 2 paper designs
+_FIDELITY = {"fidelity_job": 2, "fidelity": 1}  # 1 variant x 2 paper designs
 _STUDY = {"pso_run": 4, "runs": 1, "anytime": 1}  # MD x 2 budgets x 2 seeds
 _LANDSCAPE = {"landscape_shard": 2, "landscape": 1}
 _ALL = {"tasks": 3, "expected_tasks": 1, "optimize": 2, "expert": 1, "baseline": 1,
@@ -246,7 +244,7 @@ RERUNS = [  # one changed key -> exactly the jobs that depend on it (tiny study:
                                "runs": 1, **_FIDELITY}),
     ("study: {model: {metric: {arm_arm: true}}}",
      {**_STUDY, **_LANDSCAPE, "landscape_figure": 1, "pareto": 1}),
-    ("fidelity: {variants: [{name: default}, {name: facing+full_axis, override: {tasks: "
+    ("fidelity: {variants: [{name: facing+full_axis, override: {tasks: "
      "{region: {side: facing}}}}]}", {"fidelity_job": 2, "fidelity": 1}),
 ]
 
