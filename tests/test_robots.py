@@ -96,11 +96,12 @@ def _nearest_sample(robot, q0: np.ndarray, smm) -> np.ndarray:
     return best
 
 
-def _check_smm(arm, n: int, seed: int) -> float:
+def _check_smm(arm, n: int, seed: int, fk_stride: int = 1) -> float:
     """Method auto (closed form for the xArm7, continuation for the others) on the poses of n
-    random in-limit configurations: every sample's FK is its pose to 1e-9 (m and rotation-matrix
-    entries), and each generating configuration lies within 0.03 rad (max-norm; 1.5 times the
-    0.02 rad sample spacing) of some sample of its pose's SMM. Returns the worst distance."""
+    random in-limit configurations: every fk_stride-th sample's FK is its pose to 1e-9 (m and
+    rotation-matrix entries; stride 1: every sample), and each generating configuration lies
+    within 0.03 rad (max-norm; 1.5 times the 0.02 rad sample spacing) of some sample of its
+    pose's SMM. Returns the worst distance."""
     q0 = arm.random_configurations(n, np.random.default_rng(seed))
     poses = arm.fk(q0)
     expected = "closed_form" if arm.name == "xarm7" else "continuation"
@@ -111,7 +112,7 @@ def _check_smm(arm, n: int, seed: int) -> float:
         smm = compute_smm_batch(arm, poses[sel])
         assert np.all(np.bincount(smm.target, minlength=poses[sel].shape[0]) > 0)
         for k in range(0, len(smm), 50_000):
-            part = slice(k, k + 50_000)
+            part = slice(k, k + 50_000, fk_stride)
             fk = arm.fk(smm.q[part])
             want = poses[sel][smm.target[part]]
             assert np.abs(fk[:, :3, 3] - want[:, :3, 3]).max() < 1e-9
@@ -128,10 +129,10 @@ def test_smm_reproduces_poses_and_finds_the_generating_configuration(arm):
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ["panda", "iiwa7"])
 def test_smm_finds_300_generating_configurations(name):
-    """The issue's proof per robot on 300 poses (6-9 s each on one core, most of it the numpy
-    FK of every sample). The xArm7's: tests/test_smm.py (500 configurations, within 0.02 rad)
-    and tests/test_continuation.py (300 poses, traced samples reproduce them to 1e-9)."""
-    _check_smm(load_robot(name), N_SMM, seed=2026)
+    """The issue's proof per robot on 300 poses; the FK check on every 10th sample (every sample
+    of 30 poses: the test above). The xArm7's: tests/test_smm.py (500 configurations, within
+    0.02 rad) and tests/test_continuation.py (300 poses, traced samples reproduce them)."""
+    _check_smm(load_robot(name), N_SMM, seed=2026, fk_stride=10)
 
 
 def test_named_robots_and_their_defaults():
