@@ -26,7 +26,7 @@ def filter_verdicts() -> Callable[..., tuple[np.ndarray, ...]]:
     def run(robot: Robot, q: np.ndarray, halfspaces: tuple = ()) -> tuple[np.ndarray, ...]:
         caps = robot.capsules
         pi, pj = capsule_pairs(robot)
-        flange = robot.link_poses(q)[:, 7]
+        flange = np.ascontiguousarray(robot.link_poses(q)[:, 7])  # as the SMM pipeline passes it
         hs_n = np.array([h.normal for h in halfspaces]).reshape(-1, 3)
         hs_d = np.array([h.offset for h in halfspaces], dtype=float)
         return filter_kernel(q, np.arange(q.shape[0]), flange, robot.parent_to_joint,
