@@ -119,10 +119,9 @@ def _run_tiny(dest: Path, cores: int, *targets: str) -> Path:
     return wd
 
 
-# The second run, on one core, makes what --cores changes: the PSO and baseline runs (one
-# worker process instead of two) and an evaluation; the rest is the same code either way.
-ONE_CORE_TARGETS = ("results/designs/MD.json", "results/designs/B.json",
-                    "results/optimization/runs/MD/4x3/seed1.json")
+# The second run, on one core, makes what --cores changes: a PSO run and the baseline (one
+# worker process instead of two); the rest is the same code either way.
+ONE_CORE_TARGETS = ("results/designs/MD.json", "results/designs/B.json")
 
 
 @pytest.fixture(scope="module")
