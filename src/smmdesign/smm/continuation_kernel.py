@@ -72,8 +72,7 @@ def dls_ik(frames: np.ndarray, target: np.ndarray, q: np.ndarray, params: np.nda
         e2 += err[k] * err[k]
     for it in range(int(params[P_DLS_ITERS])):
         if e_inf <= 1e-6:
-            return _newton(frames, target, q, params[P_TOL], np.int64(8), rot, pos, jac, ws, a,
-                           err, dq)
+            return _newton(frames, target, q, params[P_TOL], 8, rot, pos, jac, ws, a, err, dq)
         if it >= 40 and e_inf > 1e-2:  # stalled far from the pose: a local minimum
             return False
         if not damped_step(jac, err, lam, a, dq):

@@ -244,7 +244,7 @@ def ik_kernel(flange: np.ndarray, q7: np.ndarray, consts: np.ndarray
     q_out = np.empty((n, 8, 7))
     m_out = np.empty((n, 8))
     for k in range(n):
-        _ik_row(flange[k], q7[k], q_out[k], m_out[k], consts, np.int64(-1))
+        _ik_row(flange[k], q7[k], q_out[k], m_out[k], consts, -1)
     return q_out, m_out
 
 

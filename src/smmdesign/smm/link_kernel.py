@@ -149,7 +149,7 @@ def link_kernel(tid: np.ndarray, q: np.ndarray, valid: np.ndarray, max_gap: floa
     n_valid = 0
     longest = 0
     n_tgt = 0
-    start = np.int64(0)  # int64, not a literal: one compiled edge/thin kernel
+    start = 0
     for k in range(s):
         if k + 1 == s or tid[k + 1] != tid[k]:
             longest = max(longest, k + 1 - start)
@@ -164,9 +164,9 @@ def link_kernel(tid: np.ndarray, q: np.ndarray, valid: np.ndarray, max_gap: floa
     length = np.empty(n_valid)
     tgt = np.empty(n_tgt + 1, dtype=np.int64)  # first sample of each target
     tkept = np.empty(n_tgt + 1, dtype=np.int64)  # first kept node of each target
-    n_kept = np.int64(0)
+    n_kept = 0
     t = 0
-    start = np.int64(0)  # int64, not a literal: one compiled edge/thin kernel
+    start = 0
     while start < s:
         stop = start + 1
         while stop < s and tid[stop] == tid[start]:

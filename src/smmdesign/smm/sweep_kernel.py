@@ -85,7 +85,7 @@ def sweep_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width
     for t in range(m):
         fl = flange[t]
         for k in range(n0):
-            _ik_row(fl, grid[k], g_q[k], g_m[k], consts, np.int64(-1))
+            _ik_row(fl, grid[k], g_q[k], g_m[k], consts, -1)
         # Islands: branch pieces shorter than the grid step (refine._island_q7).
         n_cand = 0
         for k in range(n0):
@@ -141,7 +141,7 @@ def sweep_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width
                 gi += 1
             else:
                 l_q7[n] = islands[ii]
-                _ik_row(fl, islands[ii], l_q[n], row_m, consts, np.int64(-1))
+                _ik_row(fl, islands[ii], l_q[n], row_m, consts, -1)
                 for b in range(8):
                     l_v[n, b] = row_m[b] <= 0.0
                 ii += 1
@@ -168,7 +168,7 @@ def sweep_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width
                 if n_loc + 1 > l_q7.shape[0]:
                     l_q7, l_q, l_v = _grow(l_q7, l_q, l_v, n_loc + 1)
                 l_q7[n_loc] = mid
-                _ik_row(fl, mid, l_q[n_loc], row_m, consts, np.int64(-1))
+                _ik_row(fl, mid, l_q[n_loc], row_m, consts, -1)
                 for b in range(8):
                     l_v[n_loc, b] = row_m[b] <= 0.0
                 st_l[top], st_r[top], st_w[top], st_d[top] = n_loc, bb, w, dep + 1

@@ -48,7 +48,7 @@ def _trace_target(frames: np.ndarray, target: np.ndarray, seeds: np.ndarray, max
     jac, ws, a = np.empty((6, 7)), np.empty((7, 6)), np.empty((7, 8))
     err, dq, q = np.empty(6), np.empty(7), np.empty(7)
     sq = np.empty((1024, 7))
-    n = np.int64(0)  # int64, not a literal: one compiled trace_curve
+    n = 0
     c_start = np.empty(65, dtype=np.int64)
     c_closed = np.empty(64, dtype=np.bool_)
     c_comp = np.empty(64, dtype=np.int64)
@@ -66,13 +66,13 @@ def _trace_target(frames: np.ndarray, target: np.ndarray, seeds: np.ndarray, max
             stats[S_CONVERGED] += 1
             if _near(sq, n, q, max_gap):
                 continue
-            n_spawn, p = np.int64(0), -1
+            n_spawn, p = 0, -1
             first = n_curve
             while p < n_spawn:  # the seed, then the starts queued at branch points
                 if p >= 0:
                     q[:] = spawn[p]
-                    if not _newton(frames, target, q, params[P_TOL], np.int64(20), rot, pos,
-                                   jac, ws, a, err, dq) or _near(sq, n, q, max_gap):
+                    if not _newton(frames, target, q, params[P_TOL], 20, rot, pos, jac, ws, a,
+                                   err, dq) or _near(sq, n, q, max_gap):
                         p += 1
                         continue
                 p += 1
