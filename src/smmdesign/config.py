@@ -24,9 +24,6 @@ from jsonschema import Draft202012Validator, validators
 from smmdesign.design.settings import DesignSettings
 from smmdesign.errors import ConfigError
 
-DESIGN_KEYS = ("x", "y", "z", "pitch_deg", "camber_deg")  # order of rho
-
-
 
 def schema_path() -> Path:
     """Path of the package's config schema (YAML)."""
@@ -228,13 +225,3 @@ def config_section(cfg: Mapping[str, Any], dotted: str, exclude: tuple[str, ...]
     if exclude:
         value = {k: v for k, v in value.items() if k not in exclude}
     return value
-
-
-def design_from_mapping(values: Mapping[str, float]) -> tuple[float, float, float, float, float]:
-    """rho as a tuple (x, y, z [m], pitch_deg, camber_deg) from a mapping with DESIGN_KEYS."""
-    missing = [k for k in DESIGN_KEYS if k not in values]
-    if missing:
-        raise ConfigError(f"design {dict(values)!r}: missing keys {missing}; "
-                          f"expected {list(DESIGN_KEYS)}")
-    x, y, z, p, c = (float(values[k]) for k in DESIGN_KEYS)
-    return x, y, z, p, c

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from smmdesign.config import design_from_mapping
+from smmdesign.design.parameterization import DualArmMount
 from smmdesign.errors import ConfigError
 from smmdesign.fidelity.variants import Variant, apply_variant
 
@@ -103,9 +103,11 @@ def _by_name(items: Sequence[Any], name: str, where: str) -> Any:
 def _paper_design(d: Mapping[str, Any], index: int) -> PaperDesign:
     where = f"fidelity.paper_designs[{index}]"
     try:
-        rho = design_from_mapping(d["rho"])
-        return PaperDesign(str(d["name"]), rho, float(d["train"]["md"]),
+        x, y, z, pitch, camber = (float(v) for v in DualArmMount().from_dict(d["rho"]))
+        return PaperDesign(str(d["name"]), (x, y, z, pitch, camber), float(d["train"]["md"]),
                            float(d["train"]["success_rate"]), float(d["heldout"]["md"]),
                            float(d["heldout"]["success_rate"]))
     except (KeyError, TypeError) as exc:
         raise ConfigError(f"{where}: missing or malformed field {exc}") from None
+    except ConfigError as exc:
+        raise ConfigError(f"{where}.rho: {exc}") from None

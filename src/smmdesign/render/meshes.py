@@ -12,8 +12,10 @@ from pathlib import Path
 
 import numpy as np
 
+from smmdesign.environment.transforms import rpy_to_matrix
 from smmdesign.errors import RobotModelError
 from smmdesign.robot import default_urdf
+from smmdesign.robot.pybullet_meshes import resolve_pybullet_data, uses_pybullet_data
 
 Mesh = tuple[np.ndarray, np.ndarray]  # vertices (V, 3) [m], faces (F, 3) int
 
@@ -62,23 +64,10 @@ def read_mesh(path: str | Path) -> Mesh:
     raise RobotModelError(f"mesh {str(path)!r}: only .stl and .obj meshes are read")
 
 
-def _rpy_matrix(rpy: list[float]) -> np.ndarray:
-    """URDF rpy (fixed axes x, then y, then z) -> rotation matrix."""
-    (cr, sr), (cp, sp), (cy, sy) = ((np.cos(a), np.sin(a)) for a in rpy)
-    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
-    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
-    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
-    return rz @ ry @ rx
-
-
 def _mesh_file(urdf: Path, filename: str) -> Path:
     """A URDF mesh filename as a path: relative to the URDF, or inside pybullet_data."""
-    from smmdesign.robot.pybullet_meshes import PYBULLET_DATA_URI
-
-    if filename.startswith(PYBULLET_DATA_URI):
-        import pybullet_data
-
-        return Path(pybullet_data.getDataPath()) / filename[len(PYBULLET_DATA_URI):]
+    if uses_pybullet_data(filename):
+        return Path(resolve_pybullet_data(filename))
     return urdf.parent / filename
 
 
@@ -120,7 +109,7 @@ def link_meshes(urdf: str | Path | None = None, cell: float = 0.004) -> list[Mes
         vertices = vertices * np.array([float(v) for v in mesh.get("scale", "1 1 1").split()])
         origin = link.find("visual/origin")
         if origin is not None:
-            rot = _rpy_matrix([float(v) for v in origin.get("rpy", "0 0 0").split()])
+            rot = rpy_to_matrix(np.array([float(v) for v in origin.get("rpy", "0 0 0").split()]))
             vertices = vertices @ rot.T + np.array([float(v) for v in
                                                     origin.get("xyz", "0 0 0").split()])
         out.append(decimate((vertices, faces), cell))
