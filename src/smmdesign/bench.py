@@ -20,14 +20,16 @@ import pybullet as pb
 
 from smmdesign.environment import Environment, HalfSpace
 from smmdesign.environment.transforms import quaternion_xyzw
-from smmdesign.metric import MetricSettings, SmmSettings, evaluate_design
+from smmdesign.metric import MetricSettings
 from smmdesign.robot import Robot, ToolSettings, load_robot, load_xarm7
 from smmdesign.robot.reference import PyBulletArm
-from smmdesign.smm import SMM, compute_smm_batch
+from smmdesign.robot.settings import RobotSettings
+from smmdesign.smm import SMM, SmmSettings, compute_smm_batch
 from smmdesign.smm.continuation import trace_smm
 from smmdesign.smm.filter import MOVING_LINKS
 from smmdesign.smm.ik import ArmGeometry
 from smmdesign.smm.kernels import ik_kernel
+from smmdesign.study_model import StudyModel
 from smmdesign.task import generate_taskset
 
 PAPER_MD_DESIGN = np.array([0.3, 0.2, 0.5, 90.0, 25.0])
@@ -158,28 +160,28 @@ def run(quick: bool = False) -> dict[str, Any]:
     """All measurements as a dict (keys documented in the README)."""
     import numba
 
-    robot = load_xarm7(tool_offset=(0.0, 0.0, 0.172))
     env = Environment()
+    xarm = RobotSettings(name="xarm7", tool_offset=(0.0, 0.0, 0.172))
+    model = StudyModel(robot=xarm, environment=env, smm=SmmSettings(),
+                       metric=MetricSettings(arm_arm=False))  # the paper's model
+    robot = model.robot_model
     tasks = generate_taskset(env.ridge, 20, seed=0)
-    settings = SmmSettings()
     out: dict[str, Any] = {"cpu": _cpu(), "numpy": np.__version__, "numba": numba.__version__,
                            "pybullet_api": pb.getAPIVersion(), "threads": 1, "quick": quick}
     out.update(smm_throughput(robot, 40))
     out.update(continuation_speed(robot, 20 if quick else 100))
-    geom = ArmGeometry.from_robot(robot)
-    evaluate_design(robot, PAPER_MD_DESIGN, tasks.P, tasks.C, env, settings, geometry=geom)
-    t_eval, ev = _median_time(lambda: evaluate_design(robot, PAPER_MD_DESIGN, tasks.P, tasks.C,
-                                                      env, settings, record=True,
-                                                      geometry=geom), 3 if quick else 7)
+    model.evaluate(PAPER_MD_DESIGN, tasks)  # loads the robot and its closed form
+    t_eval, ev = _median_time(lambda: model.evaluate(PAPER_MD_DESIGN, tasks, record=True),
+                              3 if quick else 7)
     out["design_eval_s"] = t_eval
     out["design_eval_samples"] = int(sum(len(s) for s in ev.smm))
     # The same evaluation with the default tools and the arm-arm check (metric.arm_arm: true).
-    tools, paired = ToolSettings(), MetricSettings(arm_arm=True)
-    evaluate_design(robot, PAPER_MD_DESIGN, tasks.P, tasks.C, env, settings, geometry=geom,
-                    metric=paired, tools=tools)
-    t_pair, ev_pair = _median_time(lambda: evaluate_design(
-        robot, PAPER_MD_DESIGN, tasks.P, tasks.C, env, settings, geometry=geom, metric=paired,
-        tools=tools), 3 if quick else 7)
+    paired = StudyModel(robot=RobotSettings(name="xarm7", tool_offset=xarm.tool_offset,
+                                            tools=ToolSettings()),
+                        environment=env, smm=model.smm, metric=MetricSettings(arm_arm=True))
+    paired.evaluate(PAPER_MD_DESIGN, tasks)
+    t_pair, ev_pair = _median_time(lambda: paired.evaluate(PAPER_MD_DESIGN, tasks),
+                                   3 if quick else 7)
     out["arm_arm_design_eval_s"] = t_pair
     out["arm_arm_over_design_eval"] = t_pair / t_eval
     out["arm_arm_success_rate"] = ev_pair.success_rate

@@ -32,8 +32,7 @@ def _parse_design(text: str, fields: tuple[str, ...]) -> np.ndarray:
 
 def _evaluate(args: argparse.Namespace) -> int:
     from smmdesign.config import load_config
-    from smmdesign.metric import evaluate_design
-    from smmdesign.study.common import read_targets
+    from smmdesign.study.common import read_tasks
     from smmdesign.study.settings import StudySettings
 
     config = load_config(args.config)
@@ -45,9 +44,7 @@ def _evaluate(args: argparse.Namespace) -> int:
         warnings.warn(f"design {rho.tolist()} lies outside the configured search space "
                       f"[{space.lower.tolist()}, {space.upper.tolist()}]; evaluating it anyway",
                       stacklevel=1)
-    P, C = read_targets(args.taskset)
-    ev = evaluate_design(st.robot.load(), rho, P, C, st.environment, st.smm,
-                         metric=st.task_metric, tools=st.robot.tools, parameterization=param)
+    ev = st.model.evaluate(rho, read_tasks(args.taskset))
     out = {"success_rate": ev.success_rate, "md": ev.md, "m": ev.m, "n_targets": ev.n_targets,
            "shoulders_feasible": ev.shoulders_feasible}
     if args.json:
@@ -84,8 +81,7 @@ def _evaluated(args: argparse.Namespace) -> Iterator[tuple[Any, Path, Path, Path
         design, smm, summary = (Path(tmp) / n for n in ("design.json", "smm.h5", "summary.json"))
         write_design_json(design, "cli", rho, 0.0, 0, 0.0, st.design.parameterization,
                           note=f"smmdesign {args.command}")
-        evaluate(st.robot, st.environment, st.smm, st.task_metric, "cli", name, design,
-                 args.taskset, smm, summary)
+        evaluate(st.model, "cli", name, design, args.taskset, smm, summary)
         yield st, design, smm, summary
 
 

@@ -53,6 +53,28 @@ def study_section(name):
     return canonical(deep_merge(config[name], STUDY_MODEL.get(name, {})))
 
 
+def model_params(study=False, design_exclude=("space", "expert"), metric_exclude=(),
+                 smm=True):
+    """The config sections smmdesign.study_model.StudyModel is built from, as a rule's params
+    (`params: **model_params()`; each section one param, so that Snakemake's params trigger
+    sees every value): robot, environment, smm, metric and design.
+
+    Args:
+        study: Robot, environment and metric as the optimizer study sees them (study_section).
+        design_exclude: Keys of `design` the rule does not depend on (by default it reads only
+            `design.parameterization`).
+        metric_exclude: Keys of `metric` the rule does not depend on.
+        smm: Whether the rule depends on the `smm` section (the MMC baseline does not).
+    """
+    pick = study_section if study else section
+    params = {"robot": pick("robot"), "environment": pick("environment")}
+    if smm:
+        params["smm"] = section("smm")
+    params["metric"] = {k: v for k, v in pick("metric").items() if k not in metric_exclude}
+    params["design"] = section("design", exclude=design_exclude)
+    return params
+
+
 # The study's design caches: the main PSO runs' caches when the study's model is theirs.
 STUDY_CACHE = (res("optimize/{metric}_cache.h5")
                if all(study_section(k) == section(k) for k in ("robot", "environment", "metric"))

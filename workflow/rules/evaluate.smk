@@ -9,10 +9,7 @@ rule smm:
         smm=res("smm/{method}/{taskset}.h5"),
         summary=res("evaluation/{method}/{taskset}.json"),
     params:
-        robot=section("robot"),
-        environment=section("environment"),
-        smm=section("smm"),
-        metric=section("metric"),
+        **model_params(),
         code=code("smm"),
     log:
         "logs/smm/{method}/{taskset}.log",

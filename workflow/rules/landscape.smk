@@ -7,11 +7,7 @@ rule landscape_shard:
     output:
         res("landscape/shards/{shard}.h5"),
     params:
-        robot=study_section("robot"),
-        environment=study_section("environment"),
-        smm=section("smm"),
-        metric=study_section("metric"),
-        design=section("design", exclude=("expert",)),
+        **model_params(study=True, design_exclude=("expert",)),
         landscape=section("landscape"),
         code=code("landscape_shard"),
     log:
@@ -53,10 +49,7 @@ rule landscape_figure:
         ),
         summary=res("landscape/summary.md"),
     params:
-        robot=study_section("robot"),
-        environment=study_section("environment"),
-        smm=section("smm"),
-        metric=study_section("metric"),
+        **model_params(study=True),
         code=code("landscape_figure"),
     log:
         "logs/landscape/figure.log",

@@ -8,11 +8,7 @@ rule optimize:
         design=res("designs/{metric}.json"),
         history=res("optimize/{metric}_history.csv"),
     params:
-        robot=section("robot"),
-        environment=section("environment"),
-        smm=section("smm"),
-        metric=section("metric"),
-        design=section("design", exclude=("expert",)),
+        **model_params(design_exclude=("expert",)),
         pso=section("optimizer.pso"),
         code=code("optimize"),
         # The persistent design cache is deliberately not an output: Snakemake deletes the
@@ -35,11 +31,7 @@ rule expert:
     output:
         res("designs/E.json"),
     params:
-        robot=section("robot"),
-        environment=section("environment"),
-        smm=section("smm"),
-        metric=section("metric"),
-        design=section("design", exclude=("space",)),
+        **model_params(design_exclude=("space",)),
         code=code("expert"),
     log:
         "logs/designs/E.log",
@@ -55,10 +47,8 @@ rule baseline:
     output:
         res("designs/{method}.json"),
     params:
-        robot=section("robot"),
-        environment=section("environment"),
-        metric=section("metric", exclude=("arm_arm",)),  # the controller: pepper_arm only
-        design=section("design", exclude=("expert",)),
+        # the controller: no SMM settings, and of the metric pepper_arm only
+        **model_params(smm=False, metric_exclude=("arm_arm",), design_exclude=("expert",)),
         baseline=section("baseline", exclude=("equal_time",)),
         code=code("baseline"),
     wildcard_constraints:

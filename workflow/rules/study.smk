@@ -9,11 +9,7 @@ rule pso_run:
         design=res("optimization/runs/{metric}/{budget}/seed{seed}.json"),
         history=res("optimization/runs/{metric}/{budget}/seed{seed}_history.csv"),
     params:
-        robot=study_section("robot"),
-        environment=study_section("environment"),
-        smm=section("smm"),
-        metric=study_section("metric"),
-        design=section("design", exclude=("expert",)),
+        **model_params(study=True, design_exclude=("expert",)),
         # swarm size, iterations and seed come from the wildcards
         pso=section("optimizer.pso", exclude=("n_particles", "iterations", "seed")),
         code=code("pso_run"),
@@ -39,10 +35,7 @@ rule runs:
     output:
         res("optimization/runs.csv"),
     params:
-        robot=study_section("robot"),
-        environment=study_section("environment"),
-        smm=section("smm"),
-        metric=study_section("metric"),
+        **model_params(study=True),
         code=code("runs"),
     log:
         "logs/optimization/runs.log",
@@ -87,10 +80,7 @@ rule pareto:
             category="Optimizer study",
         ),
     params:
-        robot=study_section("robot"),
-        environment=study_section("environment"),
-        smm=section("smm"),
-        metric=study_section("metric"),
+        **model_params(study=True),
         caches=expand(STUDY_CACHE, metric=[m for m in STUDY_METRICS if not m.endswith("-E")]),
         code=code("pareto"),
     log:

@@ -1,14 +1,10 @@
 # Rule script: unpack the `snakemake` object and call smmdesign.study; stderr goes to the log.
-from smmdesign.environment import Environment
-from smmdesign.metric import MetricSettings, SmmSettings
-from smmdesign.robot.settings import RobotSettings
 from smmdesign.study.optimizer_study import runs
 from smmdesign.study.rule_log import logged
+from smmdesign.study_model import StudyModel
 
 smk = snakemake  # noqa: F821  (injected by Snakemake)
-p = smk.params
 
 with logged(smk.log[0]):
-    runs(RobotSettings.from_config(p.robot), Environment.from_config(p.environment),
-         SmmSettings.from_config(p.smm), MetricSettings.from_config(p.metric),
-         list(smk.input.designs), smk.input.train, list(smk.input.heldout), smk.output[0])
+    runs(StudyModel.from_config(dict(smk.params.items())), list(smk.input.designs),
+         smk.input.train, list(smk.input.heldout), smk.output[0])

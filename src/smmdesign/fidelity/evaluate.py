@@ -5,32 +5,33 @@ from __future__ import annotations
 import json
 from collections.abc import Mapping, Sequence
 from functools import lru_cache
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import pandas as pd
 
 from smmdesign.fidelity.paper import FidelitySettings, PaperDesign
 from smmdesign.fidelity.variants import Variant, apply_variant
 
+if TYPE_CHECKING:
+    from smmdesign.study_model import StudyModel
+    from smmdesign.task.settings import TaskSettings
+
 COLUMNS = ("variant", "design", "taskset", "split", "success_rate", "md", "m")
 
 
 @lru_cache(maxsize=8)
-def _parts(config_json: str) -> tuple[Any, Any, Any, Any, Any, Any]:
-    """Robot, geometry, environment, SMM settings, arm assignment, task settings of a config."""
-    from smmdesign.environment import Environment
-    from smmdesign.metric import MetricSettings, SmmSettings
-    from smmdesign.robot.settings import RobotSettings
-    from smmdesign.smm.ik import ArmGeometry
-    from smmdesign.task import TaskSettings
+def _parts(config_json: str) -> tuple[StudyModel, TaskSettings]:
+    """The model (its robot loaded once) and the task settings of a variant's config; the
+    paper's designs are dual-arm mounts, so the config's `design` section is not read."""
+    # imported here, not above: the workflow's Snakefile imports this package (deep_merge)
+    # and must not load the compiled SMM kernels
+    from smmdesign.study_model import StudyModel
+    from smmdesign.task.settings import TaskSettings
 
     config = json.loads(config_json)
-    settings = RobotSettings.from_config(config["robot"])
-    robot = settings.load()
-    smm = SmmSettings.from_config(config["smm"])
-    return (robot, ArmGeometry.from_robot(robot), Environment.from_config(config["environment"]),
-            smm, (MetricSettings.from_config(config["metric"]), settings.tools),
-            TaskSettings.from_config(config["tasks"]))
+    model = StudyModel.from_config({k: config[k] for k in ("robot", "environment", "smm",
+                                                           "metric")})
+    return model, TaskSettings.from_config(config["tasks"])
 
 
 def evaluate_variant_design(config: Mapping[str, Any], variant: Variant, design: PaperDesign,
@@ -41,7 +42,7 @@ def evaluate_variant_design(config: Mapping[str, Any], variant: Variant, design:
     The variant's config (study config + override) decides everything: robot and tool, ridge,
     SMM resolution, arm assignment and the task generator; each named task set is drawn with the
     variant's `tasks` settings and the study's seed for that name (taskset_seed), then scored
-    with `smmdesign.metric.evaluate_design`.
+    with `StudyModel.evaluate` (one model per variant).
 
     Args:
         config: The validated study config.
@@ -55,16 +56,14 @@ def evaluate_variant_design(config: Mapping[str, Any], variant: Variant, design:
         One row per task set with COLUMNS (success_rate 0-1; md, m = τ/N).
     """
     from smmdesign.evaluate import split_of
-    from smmdesign.metric import evaluate_design
 
     cfg = (settings.config_of(config, variant) if settings is not None
            else apply_variant(config, variant.override, variant.name))
-    robot, geometry, env, smm, (metric, tools), tasks = _parts(json.dumps(cfg, sort_keys=True))
+    model, tasks = _parts(json.dumps(cfg, sort_keys=True))
     rows = []
     for name in tasksets:
-        ts = tasks.generate(env.ridge, name)
-        ev = evaluate_design(robot, design.rho_array, ts.P, ts.C, env, smm, geometry=geometry,
-                             metric=metric, tools=tools)
+        ts = tasks.generate(model.environment.ridge, name)
+        ev = model.evaluate(design.rho_array, ts)
         rows.append({"variant": variant.name, "design": design.name, "taskset": name,
                      "split": split_of(name), "success_rate": float(ev.success_rate),
                      "md": float(ev.md), "m": float(ev.m)})

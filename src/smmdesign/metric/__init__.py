@@ -1,4 +1,5 @@
-"""Task metrics: criteria on feasible SMM sets (M, MD) and the dual-arm task metric τ."""
+"""Task metrics: criteria on feasible SMM sets (M, MD), the metric's settings and the score of
+a design (DesignEvaluation; computed by smmdesign.study_model.StudyModel.evaluate)."""
 
 from smmdesign.metric.assignment import PEPPER_ARMS, ArmAssignment
 from smmdesign.metric.criteria import (
@@ -7,14 +8,9 @@ from smmdesign.metric.criteria import (
     max_manipulability,
     reachable,
 )
-from smmdesign.metric.task_metric import (
-    METRICS,
-    DesignEvaluation,
-    MetricSettings,
-    SmmSettings,
-    evaluate_design,
-)
+from smmdesign.metric.settings import METRIC_KEYS, MetricSettings
+from smmdesign.metric.task_metric import METRICS, DesignEvaluation
 
-__all__ = ["METRICS", "PEPPER_ARMS", "ArmAssignment", "DesignEvaluation", "MetricSettings",
-           "SmmSettings", "best_configurations", "evaluate_design", "manipulability_density",
+__all__ = ["METRICS", "METRIC_KEYS", "PEPPER_ARMS", "ArmAssignment", "DesignEvaluation",
+           "MetricSettings", "best_configurations", "manipulability_density",
            "max_manipulability", "reachable"]

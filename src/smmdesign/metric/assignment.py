@@ -8,9 +8,7 @@ other arm reaches C_i.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
@@ -21,7 +19,7 @@ PEPPER_ARMS = (0, 1)
 
 @dataclass(frozen=True)
 class ArmAssignment:
-    """Settings of the dual-arm task metric (config section `metric`).
+    """Which arm reaches the pepper P_i (the key `metric.pepper_arm`, parsed by MetricSettings).
 
     Attributes:
         pepper_arm: The arm (0 at B0, 1 at B1) whose feasible set is computed for P_i.
@@ -33,17 +31,6 @@ class ArmAssignment:
         if isinstance(self.pepper_arm, bool) or self.pepper_arm not in PEPPER_ARMS:
             raise ConfigError(f"metric.pepper_arm must be 0 (B0 reaches P) or 1 (B1 reaches P), "
                               f"got {self.pepper_arm!r}")
-
-    @classmethod
-    def from_config(cls, section: Mapping[str, Any] | None) -> ArmAssignment:
-        """From the `metric` config section (missing keys: today's B0 -> P)."""
-        section = {} if section is None else dict(section)
-        unknown = sorted(set(section) - {"pepper_arm", "arm_arm"})
-        if unknown:
-            raise ConfigError(f"metric has unknown keys {unknown}; allowed keys: ['arm_arm', "
-                              "'pepper_arm']")
-        section.pop("arm_arm", None)  # MetricSettings' key (task_metric.py)
-        return cls(**section)
 
     def labels(self, targets: tuple[str, ...] = ("P", "C")) -> tuple[str, ...]:
         """Which target ("P" or "C") each arm reaches, given a parameterization's `targets`:

@@ -28,6 +28,7 @@ from smmdesign.robot.model import Robot
 
 if TYPE_CHECKING:
     from smmdesign.design.parameterization import Parameterization
+    from smmdesign.study_model import StudyModel, Tasks
 
 METHODS = ("Powell", "Nelder-Mead")
 _SIMPLEX_STEP = 0.1  # Nelder-Mead initial simplex edge, as a fraction of each bound's width
@@ -150,26 +151,27 @@ def mmc_score_function(robot: Robot, P: np.ndarray, C: np.ndarray, environment: 
 class MMCObjective:
     """Picklable baseline score: rho -> Σ min(μ) of the MMC controller's final configurations.
 
-    The robot is built lazily in each worker process from its settings.
+    Args:
+        model: The model being scored (its robot, environment, arm assignment and
+            parameterization; the SMM settings and arm–arm pairing are not used). A worker
+            process reloads the robot on first use.
+        settings: The MMC controller's settings.
+        tasks: The target pairs (a TaskSet: P, C world frames (N, 4, 4)).
     """
 
-    def __init__(self, robot: Any, environment: Any, settings: MMCSettings, P: np.ndarray,
-                 C: np.ndarray, assignment: ArmAssignment | None = None,
-                 parameterization: Parameterization | None = None) -> None:
-        self.robot, self.environment, self.settings = robot, environment, settings
-        self.P, self.C, self.assignment = P, C, assignment
-        self.parameterization = parameterization
-        self._robot: Robot | None = None
+    def __init__(self, model: StudyModel, settings: MMCSettings, tasks: Tasks) -> None:
+        self.model, self.settings, self.tasks = model, settings, tasks
 
-    def __getstate__(self) -> dict[str, Any]:
-        return {**self.__dict__, "_robot": None}
+    def design_score(self, rho: np.ndarray, lazy: bool = True) -> MMCDesignScore:
+        """The MMC design score of `rho` (mmc_design_score in the model)."""
+        model = self.model
+        return mmc_design_score(model.robot_model, rho, self.tasks.P, self.tasks.C,
+                                model.environment, self.settings, lazy=lazy,
+                                assignment=model.metric.assignment,
+                                parameterization=model.parameterization)
 
     def __call__(self, rho: np.ndarray) -> float:
-        if self._robot is None:
-            self._robot = self.robot.load()
-        return mmc_design_score(self._robot, rho, self.P, self.C, self.environment,
-                                self.settings, lazy=True, assignment=self.assignment,
-                                parameterization=self.parameterization).score
+        return self.design_score(rho).score
 
 
 class _BudgetExhausted(Exception):

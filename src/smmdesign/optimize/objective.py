@@ -8,22 +8,20 @@ Optimizer metrics (names of PSO runs and of their designs):
 - `MD-E`, `M-E`: the expected-performance design of Eq. 6: MD or M on a large sample of the
   task distribution (the `expected` task set), the same sample for every particle.
 
-One picklable object shared by every optimizer (PSO workers rebuild the robot lazily), and the
-code fingerprint its memoized values depend on.
+One picklable object shared by every optimizer (PSO workers reload the model's robot lazily),
+and the code fingerprint its memoized values depend on.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from smmdesign.design.parameterization import Parameterization
-from smmdesign.environment import Environment
 from smmdesign.fingerprint import code_fingerprint
-from smmdesign.metric.task_metric import METRICS, MetricSettings, SmmSettings, evaluate_design
-from smmdesign.robot.settings import RobotSettings
+from smmdesign.metric.task_metric import METRICS
+from smmdesign.study_model import StudyModel, Tasks
 
 OBJECTIVE_MODULE = __name__
 SR_TIE = 1e-3  # weight of MD in SR-MD
@@ -68,42 +66,25 @@ def evaluation_numbers(ev: Any) -> dict[str, float]:
             "shoulders_feasible": float(bool(ev.shoulders_feasible))}
 
 
-@dataclass
+@dataclass(frozen=True)
 class DesignObjective:
     """Picklable objective: rho -> {objective, success_rate, md, m, tau_md, tau_m}.
 
     Attributes:
-        robot: The arm both mounts carry.
-        environment: Ground, canopy and obstacles.
-        smm: SMM resolution.
+        model: The model being scored (robot, environment, SMM settings, metric settings,
+            parameterization); a worker process reloads its robot on first use.
         metric: One of OPTIMIZER_METRICS (the objective, see the module docstring).
-        P: Pepper targets, world frames (N, 4, 4).
-        C: Cut targets, world frames (N, 4, 4).
-        task_metric: Which arm reaches P, and whether the arms must fit together (arm-arm).
-        parameterization: Where a design puts the arms; None = the paper's dual-arm mount.
+        tasks: The target pairs (a TaskSet: P, C world frames (N, 4, 4)).
     """
 
-    robot: RobotSettings
-    environment: Environment
-    smm: SmmSettings
+    model: StudyModel
     metric: str
-    P: np.ndarray
-    C: np.ndarray
-    task_metric: MetricSettings = field(default_factory=MetricSettings)
-    parameterization: Parameterization | None = None
-    _robot: Any = field(default=None, repr=False, compare=False)
+    tasks: Tasks
 
     def __post_init__(self) -> None:
         base_metric(self.metric)
 
-    def __getstate__(self) -> dict[str, Any]:
-        return {**self.__dict__, "_robot": None}
-
     def __call__(self, rho: np.ndarray) -> dict[str, float]:
-        if self._robot is None:
-            self._robot = self.robot.load()
-        ev = evaluate_design(self._robot, np.asarray(rho, float), self.P, self.C,
-                             self.environment, self.smm, metric=self.task_metric,
-                             tools=self.robot.tools, parameterization=self.parameterization)
+        ev = self.model.evaluate(np.asarray(rho, float), self.tasks)
         numbers = evaluation_numbers(ev)
         return {"objective": objective_of(self.metric, numbers), **numbers}

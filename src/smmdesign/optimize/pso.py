@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import os
 import time
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
@@ -27,8 +27,8 @@ import numpy as np
 import pandas as pd
 
 from smmdesign.design.space import SearchSpace
-from smmdesign.errors import ConfigError
 from smmdesign.optimize.evaluator import Evaluator, Memo, Objective
+from smmdesign.optimize.pso_settings import validate_pso
 
 
 @dataclass(frozen=True)
@@ -99,37 +99,6 @@ class _GlobalRandomScope:
 
 
 # ---- the optimizer ----------------------------------------------------------------------------
-def _validate(n_particles: int, iterations: int, threads: int, inertia: float, c1: float,
-              c2: float) -> None:
-    for name, value in (("n_particles", n_particles), ("iterations", iterations),
-                        ("threads", threads)):
-        if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
-            raise ConfigError(f"optimizer.pso.{name} must be an integer >= 1, got {value!r}")
-    for name, coef in (("inertia", inertia), ("c1", c1), ("c2", c2)):
-        if not np.isfinite(coef) or coef < 0:
-            raise ConfigError(f"optimizer.pso.{name} must be a finite number >= 0, got {coef!r}")
-
-
-@dataclass(frozen=True)
-class PsoSettings:
-    """The config section `optimizer.pso`: swarm size, budget, coefficients and seed."""
-
-    n_particles: int = 30
-    iterations: int = 10
-    inertia: float = 0.5
-    c1: float = 2.0
-    c2: float = 2.0
-    seed: int = 0
-
-    def __post_init__(self) -> None:
-        _validate(self.n_particles, self.iterations, 1, self.inertia, self.c1, self.c2)
-
-    @classmethod
-    def from_config(cls, section: Mapping[str, Any]) -> PsoSettings:
-        """From the validated config section `optimizer.pso`."""
-        return cls(**{k: section[k] for k in cls.__dataclass_fields__ if k in section})
-
-
 @contextmanager
 def _pyswarms_logging_untouched() -> Iterator[None]:
     """Import and build pyswarms objects without their logging set-up: by default pyswarms'
@@ -178,7 +147,7 @@ def run_pso(objective: Objective, space: SearchSpace, n_particles: int = 30,
     Returns:
         The best design, its value, evaluation counts and the per-iteration history.
     """
-    _validate(n_particles, iterations, threads, inertia, c1, c2)
+    validate_pso(n_particles, iterations, threads, inertia, c1, c2)
     evaluator = Evaluator(objective, space, cache, threads)
     with _pyswarms_logging_untouched():  # lazy import: pyswarms imports matplotlib
         from pyswarms.backend import compute_pbest, create_swarm

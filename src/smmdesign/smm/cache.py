@@ -16,6 +16,8 @@ Layout (see README, "HDF5 layouts"):
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -31,43 +33,49 @@ _SAMPLE_FIELDS = ("q", "target", "branch", "component", "stage", "within_limits"
                   "self_collision_free", "obstacle_free", "feasible", "mu", "arc_weight")
 
 
-def write_smm_cache(path: str | Path, evaluation: Any, rho: np.ndarray, settings: Any,
-                    robot: Any, parameterization: Any = None) -> None:
-    """Write a DesignEvaluation made with record=True (or an infeasible one) atomically.
+@dataclass(frozen=True)
+class SmmCacheArm:
+    """What the cache stores of one arm of a design.
 
-    One group `arm{k}` per arm of the design's parameterization (None: the paper's dual-arm
-    mount), with the target it reaches in its `reaches` attr.
+    Attributes:
+        reaches: The target the arm reaches ("P" or "C").
+        base_in_world: The arm's base pose, (4, 4).
+        target_md: MD of each of the arm's targets, (N,).
+        target_m: Max manipulability of each target, (N,).
+        target_reachable: Whether each target has a feasible configuration, (N,) bool.
+        smm: The arm's SMM samples (an smmdesign.smm.SMM), or None when none were computed.
+        model_hash: Model hash of the arm with its tool, or None to leave the attr out.
     """
-    from smmdesign.design import DualArmMount
 
-    param = parameterization if parameterization is not None else DualArmMount()
-    ev = evaluation
+    reaches: str
+    base_in_world: np.ndarray
+    target_md: np.ndarray
+    target_m: np.ndarray
+    target_reachable: np.ndarray
+    smm: Any = None
+    model_hash: str | None = None
+
+
+def write_smm_cache(path: str | Path, attrs: Mapping[str, Any], pairs: Mapping[str, np.ndarray],
+                    arms: Sequence[SmmCacheArm]) -> None:
+    """Write an SMM cache atomically: root `attrs` (see the layout; kind, schema_version,
+    package_version and complete are added here), the per-pair arrays `pairs` (md, m, success)
+    and one group `arm{k}` per arm."""
     with atomic_path(path) as tmp, h5py.File(tmp, "w") as f:
-        f.attrs.update({
-            "kind": KIND, "schema_version": SCHEMA_VERSION,
-            "package_version": smmdesign.__version__,
-            "design": np.asarray(rho, dtype=float), "design_fields": list(param.fields),
-            "parameterization": param.name, "n_arms": int(len(ev.arm_targets)),
-            "step_deg": float(settings.step_deg), "max_gap_rad": float(settings.max_gap_rad),
-            "robot_model_hash": robot.model_hash, "tool_offset": robot.tool_offset,
-            "robot_name": robot.name, "circular_joints": np.asarray(robot.circular, bool),
-            "n_targets": int(ev.n_targets), "success_rate": float(ev.success_rate),
-            "md": float(ev.md), "m": float(ev.m),
-            "shoulders_feasible": bool(ev.shoulders_feasible), "complete": False})
-        pairs = f.create_group("pairs")
-        pairs["md"], pairs["m"] = ev.pair_md, ev.pair_m
-        pairs["success"] = np.asarray(ev.reachable, bool).all(axis=1)
-        for arm, reaches in enumerate(ev.arm_targets):
-            g = f.create_group(f"arm{arm}")
-            g.attrs["reaches"] = reaches
-            hashes = getattr(ev, "arm_model_hashes", ())
-            if arm < len(hashes):  # the arm with its tool (robot_model_hash: the bare arm)
-                g.attrs["model_hash"] = hashes[arm]
-            g["base_in_world"] = ev.base_in_world[arm]
-            g["target_md"], g["target_m"] = ev.target_md[:, arm], ev.target_m[:, arm]
-            g["target_reachable"] = ev.reachable[:, arm]
-            smm = ev.smm[arm] if ev.smm is not None else None
-            data = _sample_arrays(smm)
+        f.attrs.update({"kind": KIND, "schema_version": SCHEMA_VERSION,
+                        "package_version": smmdesign.__version__, **attrs, "complete": False})
+        group = f.create_group("pairs")
+        for name, values in pairs.items():
+            group[name] = values
+        for k, arm in enumerate(arms):
+            g = f.create_group(f"arm{k}")
+            g.attrs["reaches"] = arm.reaches
+            if arm.model_hash is not None:  # the arm with its tool (robot_model_hash: bare)
+                g.attrs["model_hash"] = arm.model_hash
+            g["base_in_world"] = arm.base_in_world
+            g["target_md"], g["target_m"] = arm.target_md, arm.target_m
+            g["target_reachable"] = arm.target_reachable
+            data = _sample_arrays(arm.smm)
             for name in _SAMPLE_FIELDS:
                 arr = data[name]
                 kw: dict[str, Any] = {}

@@ -5,30 +5,29 @@ from __future__ import annotations
 import time
 
 from smmdesign.design import DesignSettings, read_design_json, write_design_json
-from smmdesign.environment import Environment
 from smmdesign.errors import ConfigError
-from smmdesign.metric.pairing import MetricSettings
-from smmdesign.optimize.baseline import MMCObjective, baseline_search, mmc_design_score
+from smmdesign.optimize.baseline import MMCObjective, baseline_search
 from smmdesign.optimize.baseline_settings import BaselineSettings
 from smmdesign.optimize.budget import BaselineBudget
-from smmdesign.robot.settings import RobotSettings
-from smmdesign.study.common import PathLike, read_targets
+from smmdesign.study.common import PathLike, read_tasks
 from smmdesign.study.rule_log import log
+from smmdesign.study_model import StudyModel
 
 
-def baseline(robot: RobotSettings, environment: Environment, design_settings: DesignSettings,
-             settings: BaselineSettings, task_metric: MetricSettings, taskset: PathLike,
-             output: PathLike, threads: int = 1, method: str = "B",
+def baseline(model: StudyModel, design_settings: DesignSettings, settings: BaselineSettings,
+             taskset: PathLike, output: PathLike, threads: int = 1, method: str = "B",
              pso_design: PathLike | None = None) -> None:
     """Random-restart local search of the MMC design score within the search space's box.
 
     Args:
+        model: The model (robot, environment, arm assignment; the design settings'
+            parameterization is used).
         method: Name written into the design JSON (B: `baseline.budget`; B-t: equal time).
         pso_design: A PSO design JSON: the search then gets that run's time instead of
             `baseline.budget` — its evaluation seconds spread over the same number of workers
             (`threads`), the paper's "computation time comparable to a single PSO run".
     """
-    P, C = read_targets(taskset)
+    tasks = read_tasks(taskset)
     budget = settings.budget
     if pso_design is not None:
         budget = BaselineBudget("seconds", read_design_json(pso_design)["seconds"] / threads)
@@ -37,15 +36,14 @@ def baseline(robot: RobotSettings, environment: Environment, design_settings: De
                           "the PSO run's time, but no PSO design was given")
     param = design_settings.parameterization
     lower, upper = design_settings.space.bounds
+    objective = MMCObjective(model.with_parameterization(param), settings.controller, tasks)
     start = time.perf_counter()
-    result = baseline_search(MMCObjective(robot, environment, settings.controller, P, C,
-                                          task_metric.assignment, param),
-                             lower, upper, restarts=settings.restarts, seed=settings.seed,
+    result = baseline_search(objective, lower, upper, restarts=settings.restarts,
+                             seed=settings.seed,
                              max_evals_per_restart=settings.max_evals_per_restart,
                              method=settings.method, threads=threads, budget=budget)
     seconds = time.perf_counter() - start
-    final = mmc_design_score(robot.load(), result.rho, P, C, environment, settings.controller,
-                             assignment=task_metric.assignment, parameterization=param)
+    final = objective.design_score(result.rho, lazy=False)
     write_design_json(output, method, result.rho, result.objective, result.evaluations, seconds,
                       param,
                       mmc_success_rate=final.success_rate, search_method=settings.method,

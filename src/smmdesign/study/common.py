@@ -1,4 +1,4 @@
-"""What several rules share: reading targets, hashing arrays, the numbers of a summary."""
+"""What several rules share: reading task sets, hashing arrays, the numbers of a summary."""
 
 from __future__ import annotations
 
@@ -7,7 +7,17 @@ from pathlib import Path
 
 import numpy as np
 
+from smmdesign.task.taskset import TaskSet
+
 PathLike = str | Path
+
+
+def read_tasks(path: PathLike) -> TaskSet:
+    """The task set of a task-set file, P and C as float64 world frames (N, 4, 4)."""
+    from smmdesign.task import read_taskset
+
+    ts = read_taskset(path)
+    return TaskSet(np.asarray(ts.P, dtype=float), np.asarray(ts.C, dtype=float), ts.attrs)
 
 
 def read_targets(path: PathLike) -> tuple[np.ndarray, np.ndarray]:

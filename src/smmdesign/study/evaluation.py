@@ -8,33 +8,29 @@ import numpy as np
 
 import smmdesign
 from smmdesign.design import read_design_json
-from smmdesign.environment import Environment
 from smmdesign.evaluate import split_of
 from smmdesign.io import SCHEMA_VERSION, write_json
-from smmdesign.metric.task_metric import MetricSettings, SmmSettings, evaluate_design
 from smmdesign.optimize.objective import evaluation_numbers
-from smmdesign.robot.settings import RobotSettings
-from smmdesign.smm import write_smm_cache
-from smmdesign.study.common import PathLike, read_targets
+from smmdesign.study.common import PathLike, read_tasks
 from smmdesign.study.rule_log import log
+from smmdesign.study_model import StudyModel
 
 
-def evaluate(robot: RobotSettings, environment: Environment, smm_settings: SmmSettings,
-             task_metric: MetricSettings, method: str, taskset_name: str, design: PathLike,
+def evaluate(model: StudyModel, method: str, taskset_name: str, design: PathLike,
              taskset: PathLike, smm: PathLike, summary: PathLike) -> None:
     """Score the design of `design` on the task set; write its SMM cache and JSON summary.
 
-    The summary holds the metrics, per-pair values and the best configuration of each arm per
-    pair (used by the render rule).
+    The design is scored with the parameterization its JSON names. The summary holds the
+    metrics, per-pair values and the best configuration of each arm per pair (used by the
+    render rule).
     """
     d = read_design_json(design)
     rho, param = d["rho"], d["parameterization"]
-    P, C = read_targets(taskset)
-    model = robot.load()
+    tasks = read_tasks(taskset)
+    model = model.with_parameterization(param)
     start = time.perf_counter()
-    ev = evaluate_design(model, rho, P, C, environment, smm_settings, record=True,
-                         metric=task_metric, tools=robot.tools, parameterization=param)
-    write_smm_cache(smm, ev, rho, smm_settings, model, param)
+    ev = model.evaluate(rho, tasks, record=True)
+    model.write_smm_cache(smm, ev, rho)
     best_q = np.asarray(ev.best_q, dtype=float)
     data = {"method": method, "taskset": taskset_name, "split": split_of(taskset_name),
             "n_targets": int(ev.n_targets), "shoulders_feasible": bool(ev.shoulders_feasible),

@@ -9,9 +9,7 @@ import numpy as np
 
 import smmdesign
 from smmdesign.design import DesignSettings, read_design_json
-from smmdesign.environment import Environment
-from smmdesign.io import atomic_path, to_plain
-from smmdesign.metric.task_metric import MetricSettings, SmmSettings
+from smmdesign.io import atomic_path
 from smmdesign.optimize.landscape import (
     LandscapeSettings,
     merge_shards,
@@ -21,27 +19,29 @@ from smmdesign.optimize.landscape import (
 )
 from smmdesign.optimize.objective import DesignObjective, objective_of, scoring_code_hash
 from smmdesign.plots.study import plot_landscape_slices
-from smmdesign.robot.settings import RobotSettings
-from smmdesign.study.common import PathLike, array_hash, read_targets
+from smmdesign.study.common import PathLike, array_hash, read_tasks
 from smmdesign.study.rule_log import log
+from smmdesign.study_model import StudyModel
 
 OBJECTIVES = {"MD": "md", "M": "m", "SR-MD": "sr_md"}  # optimizer metric -> landscape column
 
 
-def landscape_shard(robot: RobotSettings, environment: Environment, smm: SmmSettings,
-                    task_metric: MetricSettings, design_settings: DesignSettings,
-                    settings: LandscapeSettings,
-                    shard: int, taskset: PathLike, output: PathLike) -> None:
+def landscape_shard(model: StudyModel, design_settings: DesignSettings,
+                    settings: LandscapeSettings, shard: int, taskset: PathLike,
+                    output: PathLike) -> None:
     """Score shard `shard` of the sub-grid on the task set -> results/landscape/shards/."""
-    P, C = read_targets(taskset)
+    tasks = read_tasks(taskset)
     space, param = design_settings.space, design_settings.parameterization
     settings = settings.resolved(param.default_landscape_step)
     designs = settings.shard_designs(space, shard)
-    objective = DesignObjective(robot, environment, smm, "MD", P, C, task_metric, param)
+    model = model.with_parameterization(param)
+    objective = DesignObjective(model, "MD", tasks)
     values = sweep_shard(objective, designs)
-    meta = {"targets": array_hash(P, C), "smm": to_plain(smm),
-            "environment": to_plain(environment), "task_metric": to_plain(task_metric),
-            "parameterization": param.name, "code": scoring_code_hash(),
+    model_keys = model.meta()
+    meta = {"targets": array_hash(tasks.P, tasks.C), "smm": model_keys["smm"],
+            "environment": model_keys["environment"],
+            "task_metric": model_keys["task_metric"],
+            "parameterization": model_keys["parameterization"], "code": scoring_code_hash(),
             "package_version": smmdesign.__version__}
     write_landscape(output, space, settings.step_for(space).tolist(), designs, values, meta,
                     n_designs=settings.subgrid(space).n_points, shard=shard,
@@ -61,8 +61,7 @@ def landscape(shards: Sequence[PathLike], design_settings: DesignSettings,
     log.info("landscape: %d designs from %d shards", len(merged["rho"]), len(shards))
 
 
-def landscape_figure(robot: RobotSettings, environment: Environment, smm: SmmSettings,
-                     task_metric: MetricSettings, landscape_path: PathLike,
+def landscape_figure(model: StudyModel, landscape_path: PathLike,
                      designs: Sequence[PathLike], train: PathLike, figure: PathLike,
                      summary: PathLike) -> None:
     """MD slices through the best swept design, and how far each method is from the best
@@ -71,7 +70,7 @@ def landscape_figure(robot: RobotSettings, environment: Environment, smm: SmmSet
 
     land = read_landscape(landscape_path)
     rho = np.asarray(land["rho"])
-    scores = method_scores(robot, environment, smm, task_metric, designs, train)
+    scores = method_scores(model, designs, train)
     methods = {}
     rows = ["| method | objective | its value (train) | best swept value | best swept design "
             "| gap |", "|---|---|---:|---:|---|---:|"]

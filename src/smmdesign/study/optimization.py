@@ -7,20 +7,17 @@ from typing import Any
 
 import smmdesign
 from smmdesign.design import DesignSettings, write_design_json
-from smmdesign.environment import Environment
-from smmdesign.io import atomic_path, to_plain
-from smmdesign.metric.task_metric import MetricSettings, SmmSettings
+from smmdesign.io import atomic_path
 from smmdesign.optimize.cache import DesignCache
 from smmdesign.optimize.objective import DesignObjective, scoring_code_hash
-from smmdesign.optimize.pso import PsoSettings, run_pso
-from smmdesign.robot.settings import RobotSettings
-from smmdesign.study.common import PathLike, array_hash, read_targets
+from smmdesign.optimize.pso import run_pso
+from smmdesign.optimize.pso_settings import PsoSettings
+from smmdesign.study.common import PathLike, array_hash, read_tasks
 from smmdesign.study.rule_log import log
+from smmdesign.study_model import StudyModel
 
 
-def optimize(robot: RobotSettings, environment: Environment, smm: SmmSettings,
-             task_metric: MetricSettings, design_settings: DesignSettings, pso: PsoSettings,
-             metric: str,
+def optimize(model: StudyModel, design_settings: DesignSettings, pso: PsoSettings, metric: str,
              taskset: PathLike, design: PathLike, history: PathLike, cache: PathLike,
              threads: int = 1, extra: Mapping[str, Any] | None = None) -> None:
     """PSO over the design grid maximising the objective of `metric` on the task set.
@@ -29,12 +26,15 @@ def optimize(robot: RobotSettings, environment: Environment, smm: SmmSettings,
     per-iteration history CSV; `cache` is the persistent design cache shared by every run of
     this metric (not a Snakemake output, so that a rerun after a kill keeps it).
     """
-    P, C = read_targets(taskset)
+    tasks = read_tasks(taskset)
     param, space = design_settings.parameterization, design_settings.space
-    objective = DesignObjective(robot, environment, smm, metric, P, C, task_metric, param)
-    meta = {"metric": metric, "targets": array_hash(P, C), "robot": robot.load().model_hash,
-            "smm": to_plain(smm), "environment": to_plain(environment),
-            "task_metric": to_plain(task_metric), "parameterization": param.name,
+    model = model.with_parameterization(param)
+    objective = DesignObjective(model, metric, tasks)
+    model_keys = model.meta()
+    meta = {"metric": metric, "targets": array_hash(tasks.P, tasks.C),
+            "robot": model_keys["robot"], "smm": model_keys["smm"],
+            "environment": model_keys["environment"], "task_metric": model_keys["task_metric"],
+            "parameterization": model_keys["parameterization"],
             "package_version": smmdesign.__version__, "code": scoring_code_hash()}
     memo = DesignCache(cache, space, meta, on_mismatch="fresh")
     log.info("PSO %s: %d particles x %d iterations, %d threads, cache %s", metric,

@@ -9,17 +9,15 @@ import numpy as np
 import pandas as pd
 
 from smmdesign.design import DESIGN_FIELDS, read_design_json
-from smmdesign.environment import Environment
 from smmdesign.io import atomic_path
-from smmdesign.metric.task_metric import MetricSettings, SmmSettings, evaluate_design
 from smmdesign.optimize.cache import cache_records
 from smmdesign.optimize.landscape import read_landscape
 from smmdesign.optimize.objective import DesignObjective
 from smmdesign.optimize.pareto import pareto_frame
 from smmdesign.plots.study import plot_anytime, plot_pareto
-from smmdesign.robot.settings import RobotSettings
-from smmdesign.study.common import PathLike, read_targets
+from smmdesign.study.common import PathLike, read_tasks
 from smmdesign.study.rule_log import log
+from smmdesign.study_model import StudyModel
 
 RUN_HEAD = ("metric", "budget", "seed", "evaluations", "seconds", "objective")
 RUN_TAIL = ("train_success_rate", "train_md", "heldout_success_rate", "heldout_md",
@@ -27,16 +25,14 @@ RUN_TAIL = ("train_success_rate", "train_md", "heldout_success_rate", "heldout_m
 RUN_COLUMNS = (*RUN_HEAD, *DESIGN_FIELDS, *RUN_TAIL)  # with the paper's design fields
 
 
-def runs(robot: RobotSettings, environment: Environment, smm: SmmSettings,
-         task_metric: MetricSettings, designs: Sequence[PathLike], train: PathLike,
+def runs(model: StudyModel, designs: Sequence[PathLike], train: PathLike,
          heldout: Sequence[PathLike], csv: PathLike) -> None:
     """One row per PSO run: its cost, objective and design, scored on train and held-out sets.
 
     Each distinct design is evaluated once on every set (runs of nested budgets often end at
     the same design).
     """
-    model = robot.load()
-    sets = {"train": read_targets(train), **{str(p): read_targets(p) for p in heldout}}
+    sets = {"train": read_tasks(train), **{str(p): read_tasks(p) for p in heldout}}
     scores: dict[tuple[float, ...], dict[str, tuple[float, float]]] = {}
     rows = []
     fields: tuple[str, ...] = DESIGN_FIELDS
@@ -46,10 +42,9 @@ def runs(robot: RobotSettings, environment: Environment, smm: SmmSettings,
         key = tuple(np.round(d["rho"], 9))
         if key not in scores:
             scores[key] = {}
-            for name, (P, C) in sets.items():
-                ev = evaluate_design(model, d["rho"], P, C, environment, smm,
-                                     metric=task_metric, tools=robot.tools,
-                                     parameterization=d["parameterization"])
+            scored = model.with_parameterization(d["parameterization"])
+            for name, tasks in sets.items():
+                ev = scored.evaluate(d["rho"], tasks)
                 scores[key][name] = (float(ev.success_rate), float(ev.md))
         held = np.array([scores[key][str(p)] for p in heldout]).reshape(-1, 2)
         rows.append({"metric": d["metric"], "budget": d["budget"], "seed": int(d["seed"]),
@@ -83,25 +78,22 @@ def anytime(histories: Sequence[PathLike], designs: Sequence[PathLike], output: 
     plot_anytime(pd.concat(parts, ignore_index=True), output)
 
 
-def method_scores(robot: RobotSettings, environment: Environment, smm: SmmSettings,
-                  task_metric: MetricSettings, designs: Sequence[PathLike],
+def method_scores(model: StudyModel, designs: Sequence[PathLike],
                   train: PathLike) -> pd.DataFrame:
     """The methods' designs scored on the training set in the given model: method, the design
     fields, success_rate, md, m (the optimizer study's model may differ from the designs')."""
-    P, C = read_targets(train)
+    tasks = read_tasks(train)
     rows = []
     for path in designs:
         d = read_design_json(path)
         param = d["parameterization"]
-        numbers = DesignObjective(robot, environment, smm, "MD", P, C, task_metric,
-                                  param)(d["rho"])
+        numbers = DesignObjective(model.with_parameterization(param), "MD", tasks)(d["rho"])
         rows.append({"method": d["method"], **dict(zip(param.fields, d["rho"], strict=True)),
                      **{k: numbers[k] for k in ("success_rate", "md", "m")}})
     return pd.DataFrame(rows)
 
 
-def pareto(robot: RobotSettings, environment: Environment, smm: SmmSettings,
-           task_metric: MetricSettings, caches: Sequence[PathLike], landscape: PathLike,
+def pareto(model: StudyModel, caches: Sequence[PathLike], landscape: PathLike,
            designs: Sequence[PathLike], train: PathLike, csv: PathLike,
            figure: PathLike) -> None:
     """Every design the study evaluated on the training set (its PSO caches and the landscape
@@ -122,6 +114,5 @@ def pareto(robot: RobotSettings, environment: Environment, smm: SmmSettings,
     frame = pareto_frame(frame[[*fields, "success_rate", "md", "m", "source"]])
     with atomic_path(csv) as tmp:
         frame.to_csv(tmp, index=False, float_format="%.10g")
-    plot_pareto(frame, method_scores(robot, environment, smm, task_metric, designs, train),
-                figure)
+    plot_pareto(frame, method_scores(model, designs, train), figure)
     log.info("pareto: %d designs, %d non-dominated", len(frame), int(frame["non_dominated"].sum()))

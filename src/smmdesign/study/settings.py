@@ -8,15 +8,18 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 from smmdesign.design import DesignSettings, SearchSpace
 from smmdesign.environment import Environment
-from smmdesign.metric.task_metric import MetricSettings, SmmSettings
+from smmdesign.metric.settings import MetricSettings
 from smmdesign.optimize.baseline_settings import BaselineSettings
-from smmdesign.optimize.pso import PsoSettings
+from smmdesign.optimize.pso_settings import PsoSettings
 from smmdesign.render.settings import RenderSettings
 from smmdesign.robot.settings import RobotSettings
+from smmdesign.smm.settings import SmmSettings
+from smmdesign.study_model import StudyModel
 from smmdesign.task.settings import TaskSettings
 
 
@@ -46,6 +49,13 @@ class StudySettings:
                    pso=PsoSettings.from_config(config["optimizer"]["pso"]),
                    baseline=BaselineSettings.from_config(config["baseline"]),
                    render=RenderSettings.from_config(config["render"]))
+
+    @cached_property
+    def model(self) -> StudyModel:
+        """The model being scored: robot, environment, SMM and metric settings and the
+        design's parameterization."""
+        return StudyModel(robot=self.robot, environment=self.environment, smm=self.smm,
+                          metric=self.task_metric, parameterization=self.design.parameterization)
 
     @property
     def space(self) -> SearchSpace:

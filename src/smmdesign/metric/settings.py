@@ -1,5 +1,6 @@
-"""Typed settings of the config section `metric`: which arm reaches which target, and whether
-the two arms must fit together (arm–arm collision between their feasible sets)."""
+"""Typed settings of the config section `metric`, parsed here only: which arm reaches which
+target (ArmAssignment), and whether the two arms must fit together (arm–arm collision between
+their feasible sets)."""
 
 from __future__ import annotations
 
@@ -9,6 +10,8 @@ from typing import Any
 
 from smmdesign.errors import ConfigError
 from smmdesign.metric.assignment import ArmAssignment
+
+METRIC_KEYS = ("arm_arm", "pepper_arm")  # every key of the section `metric`
 
 
 @dataclass(frozen=True)
@@ -44,9 +47,9 @@ class MetricSettings:
         section = {} if section is None else section
         if not isinstance(section, Mapping):
             raise ConfigError(f"metric must be a mapping, got {section!r}")
-        unknown = sorted(set(section) - {"arm_arm", "pepper_arm"})  # pepper_arm: ArmAssignment
+        unknown = sorted(set(section) - set(METRIC_KEYS))
         if unknown:
-            raise ConfigError(f"metric has unknown keys {unknown}; allowed keys: ['arm_arm', "
-                              "'pepper_arm']")
+            raise ConfigError(f"metric has unknown keys {unknown}; allowed keys: "
+                              f"{list(METRIC_KEYS)}")
         return cls(arm_arm=section.get("arm_arm", True),
                    pepper_arm=section.get("pepper_arm", 0))

@@ -1,0 +1,55 @@
+"""Typed settings of the config section `smm`: resolution and Generate method of the SMMs."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from smmdesign.errors import ConfigError
+from smmdesign.smm.continuation import ContinuationSettings
+from smmdesign.smm.generate import METHODS as GENERATE_METHODS
+
+
+@dataclass(frozen=True)
+class SmmSettings:
+    """Resolution and Generate method of the SMMs.
+
+    Attributes:
+        step_deg: q7 grid step of the closed form [deg], in (0, 90].
+        max_gap_rad: Largest joint-space spacing of consecutive samples [rad], in (0, 1].
+        method: Generate implementation: 'auto' (the closed form where the robot's structure
+            allows it, else continuation), 'closed_form' or 'continuation'.
+        continuation: Settings of the continuation tracer.
+    """
+
+    step_deg: float = 0.5
+    max_gap_rad: float = 0.02
+    method: str = "auto"
+    continuation: ContinuationSettings = field(default_factory=ContinuationSettings)
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.step_deg, int | float) and 0.0 < self.step_deg <= 90.0):
+            raise ConfigError(f"smm.step_deg must lie in (0, 90] degrees, got {self.step_deg!r}")
+        if not (isinstance(self.max_gap_rad, int | float) and 0.0 < self.max_gap_rad <= 1.0):
+            raise ConfigError(f"smm.max_gap_rad must lie in (0, 1] rad, got {self.max_gap_rad!r}")
+        if self.method not in GENERATE_METHODS:
+            raise ConfigError(f"smm.method must be one of {GENERATE_METHODS}, got "
+                              f"{self.method!r}")
+
+    @staticmethod
+    def from_config(section: Mapping[str, Any] | None) -> SmmSettings:
+        """Settings from the `smm` config mapping (None or missing keys: defaults)."""
+        section = {} if section is None else section
+        if not isinstance(section, Mapping):
+            raise ConfigError(f"smm must be a mapping, got {section!r}")
+        known = {"step_deg", "max_gap_rad", "method", "continuation"}
+        unknown = sorted(set(section) - known)
+        if unknown:
+            raise ConfigError(f"smm has unknown keys {unknown}; allowed: {sorted(known)}")
+        defaults = SmmSettings()
+        return SmmSettings(
+            step_deg=section.get("step_deg", defaults.step_deg),
+            max_gap_rad=section.get("max_gap_rad", defaults.max_gap_rad),
+            method=section.get("method", defaults.method),
+            continuation=ContinuationSettings.from_config(section.get("continuation", {})))

@@ -1,0 +1,294 @@
+"""The model being scored: robot (with tools), environment, SMM settings, the metric's pairing
+and the parameterization, built once, and the task metric τ of a design in it (paper eq. 6).
+
+`StudyModel.evaluate(rho, tasks)` runs Generate → Filter → Criterion for every arm of a design:
+the parameterization says which target each arm reaches (in the paper's dual-arm mount arm 0 at
+B0, +y, reaches P_i and arm 1 at B1, −y, reaches C_i; `metric.pepper_arm` = 1 swaps them).
+τ = Σ_i min over the arms k of crit(U_k,i) (the paper's min(crit(U_P_i), crit(U_C_i)) for two
+arms); success rate = fraction of pairs where every arm's feasible set is non-empty. With
+`metric.arm_arm` on, a pair succeeds only when some pair of feasible configurations of the two
+arms has them apart, and the criteria are the paired ones, M_pair and MD_pair
+(smm/arm_arm.py); off reproduces the paper.
+
+Example:
+    >>> model = StudyModel.from_config({"robot": {"name": "xarm7"}, "metric": {"arm_arm": False}})
+    >>> ev = model.evaluate(np.array([0.3, 0.2, 0.5, 90.0, 25.0]), tasks)  # doctest: +SKIP
+    >>> ev.success_rate, ev.md  # doctest: +SKIP
+
+The loaded robot, its arms with their tools and their closed-form constants are computed on
+first use and cached on the instance (not part of equality, hash or pickles).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+
+from smmdesign.design.parameterization import DualArmMount, Parameterization
+from smmdesign.design.settings import make_parameterization
+from smmdesign.design.shoulder import shoulder_feasible
+from smmdesign.environment import Environment
+from smmdesign.errors import ConfigError, RobotModelError
+from smmdesign.io import to_plain
+from smmdesign.metric.criteria import (
+    best_configurations,
+    manipulability_density,
+    max_manipulability,
+    reachable,
+)
+from smmdesign.metric.settings import MetricSettings
+from smmdesign.metric.task_metric import DesignEvaluation
+from smmdesign.robot.model import Robot
+from smmdesign.robot.settings import RobotSettings
+from smmdesign.robot.tool import attach_tool
+from smmdesign.smm.arm_arm import pair_compatibility
+from smmdesign.smm.cache import SmmCacheArm, write_smm_cache
+from smmdesign.smm.generate import make_generator
+from smmdesign.smm.ik import ArmGeometry
+from smmdesign.smm.settings import SmmSettings
+from smmdesign.smm.sweep import compute_smm_batch
+
+MODEL_SECTIONS = ("robot", "environment", "smm", "metric", "design")  # config sections read
+
+
+class Tasks(Protocol):
+    """A task set: pepper frames P and cut frames C in the world, (N, 4, 4) each
+    (smmdesign.task.TaskSet)."""
+
+    @property
+    def P(self) -> np.ndarray: ...  # noqa: N802  (the paper's symbol)
+    @property
+    def C(self) -> np.ndarray: ...  # noqa: N802
+
+
+@dataclass(frozen=True, eq=False)
+class StudyModel:
+    """Everything a design's score depends on besides the design and the tasks.
+
+    Attributes:
+        robot: The arm every mount carries, with the tools of the two arms.
+        environment: Ground, ridge and obstacles.
+        smm: SMM resolution and Generate method.
+        metric: Which arm reaches P, and whether the two arms must fit together (arm–arm).
+        parameterization: Where a design puts the arms and which target each reaches.
+
+    Equality and hash compare the settings' values (not the cached robot).
+
+    Raises:
+        ConfigError: On construction, when the metric does not fit the parameterization
+            (`metric.pepper_arm` = 1 without a P and a C arm; `metric.arm_arm` with more than
+            two arms).
+    """
+
+    robot: RobotSettings = field(default_factory=RobotSettings)
+    environment: Environment = field(default_factory=Environment)
+    smm: SmmSettings = field(default_factory=SmmSettings)
+    metric: MetricSettings = field(default_factory=MetricSettings)
+    parameterization: Parameterization = field(default_factory=DualArmMount)
+
+    def __post_init__(self) -> None:
+        for name, kind in (("robot", RobotSettings), ("environment", Environment),
+                           ("smm", SmmSettings), ("metric", MetricSettings),
+                           ("parameterization", Parameterization)):
+            if not isinstance(getattr(self, name), kind):
+                raise ConfigError(f"StudyModel.{name} must be a {kind.__name__}, got "
+                                  f"{type(getattr(self, name)).__name__}")
+        labels = self.arm_targets
+        if self.metric.arm_arm and len(labels) > 2:
+            raise ConfigError(f"config field 'metric.arm_arm': pairs two arms, the "
+                              f"{self.parameterization.name!r} parameterization has "
+                              f"{len(labels)}; set it to false")
+
+    @classmethod
+    def from_config(cls, sections: Mapping[str, Any]) -> StudyModel:
+        """From config sections `robot`, `environment`, `smm`, `metric` and `design` (only its
+        `parameterization` key is read); a missing section takes its defaults, other keys
+        (e.g. a rule's further params) are not read.
+
+        Raises:
+            ConfigError: Naming the bad field.
+        """
+        if not isinstance(sections, Mapping):
+            raise ConfigError(f"the model's config sections must be a mapping, got "
+                              f"{type(sections).__name__}")
+        design = sections.get("design") or {}
+        if not isinstance(design, Mapping):
+            raise ConfigError(f"config field 'design' must be a mapping, got {design!r}")
+        return cls(robot=RobotSettings.from_config(sections.get("robot") or {}),
+                   environment=Environment.from_config(sections.get("environment") or {}),
+                   smm=SmmSettings.from_config(sections.get("smm")),
+                   metric=MetricSettings.from_config(sections.get("metric")),
+                   parameterization=make_parameterization(
+                       design.get("parameterization", DualArmMount.name)))
+
+    # ---- value semantics (the caches below are not part of them) -------------------------
+    def _key(self) -> str:
+        parts = {f.name: to_plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
+        parts["parameterization"] = self.parameterization.name
+        return json.dumps(parts, sort_keys=True, default=repr)
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, StudyModel):
+            return NotImplemented
+        return self._key() == other._key()
+
+    def __hash__(self) -> int:
+        return hash(self._key())
+
+    def __getstate__(self) -> dict[str, Any]:
+        """Pickle the settings only: a worker process reloads the robot on first use."""
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+
+    def with_parameterization(self, parameterization: Parameterization) -> StudyModel:
+        """This model with another parameterization (itself when it is the same); the loaded
+        robot is shared."""
+        if parameterization == self.parameterization:
+            return self
+        other = dataclasses.replace(self, parameterization=parameterization)
+        if "robot_model" in self.__dict__:
+            other.__dict__["robot_model"] = self.__dict__["robot_model"]
+        return other
+
+    def meta(self) -> dict[str, Any]:
+        """What scores depend on in this model, JSON-ready (part of a design cache's and a
+        landscape's meta): the robot's model hash, the SMM, environment and metric settings
+        and the parameterization's name."""
+        return {"robot": self.robot_model.model_hash, "smm": to_plain(self.smm),
+                "environment": to_plain(self.environment), "task_metric": to_plain(self.metric),
+                "parameterization": self.parameterization.name}
+
+    # ---- cached parts --------------------------------------------------------------------
+    @cached_property
+    def robot_model(self) -> Robot:
+        """The bare arm (PyBullet-read tables, tool point at robot.tool_offset)."""
+        return self.robot.load()
+
+    @cached_property
+    def arm_targets(self) -> tuple[str, ...]:
+        """The target ("P" or "C") each arm reaches, in arm order."""
+        return self.metric.assignment.labels(self.parameterization.targets)
+
+    @cached_property
+    def arm_robots(self) -> tuple[Robot, ...]:
+        """Each arm with the tool of the target it reaches (the bare arm without tools)."""
+        tools = self.robot.tools
+        arm_tools = (tools.per_target(self.arm_targets) if tools is not None
+                     else (None,) * len(self.arm_targets))
+        return tuple(attach_tool(self.robot_model, t) for t in arm_tools)
+
+    @cached_property
+    def arm_geometries(self) -> tuple[ArmGeometry | None, ...]:
+        """Closed-form constants of each arm (None where the closed form does not apply or
+        the SMM method is continuation)."""
+        if self.smm.method == "continuation":
+            return (None,) * len(self.arm_robots)
+        shared: dict[int, ArmGeometry | None] = {}
+        for r in self.arm_robots:
+            if id(r) not in shared:
+                try:
+                    shared[id(r)] = ArmGeometry.from_robot(r)
+                except RobotModelError:
+                    shared[id(r)] = None  # make_generator falls back (or raises, closed_form)
+        return tuple(shared[id(r)] for r in self.arm_robots)
+
+    @property
+    def arm_arm(self) -> bool:
+        """Whether the arm–arm pairing applies (asked for, and more than one arm)."""
+        return self.metric.arm_arm and len(self.arm_targets) > 1
+
+    # ---- the task metric -----------------------------------------------------------------
+    def evaluate(self, rho: np.ndarray, tasks: Tasks, record: bool = False) -> DesignEvaluation:
+        """Generate → Filter → Criterion for every arm of design `rho` on the task set.
+
+        Args:
+            rho: Design (n_fields,) of the parameterization (the paper's x, y, z [m],
+                pitch_deg, camber_deg).
+            tasks: The target pairs: P (N, 4, 4) reached by arm `metric.pepper_arm`, C by the
+                other arm, world frames [m].
+            record: Keep every arm's SMM in the result (for SMM caches).
+
+        Returns:
+            The evaluation, per-arm arrays in arm order (column k = arm k at base k); a design
+            whose shoulders collide scores 0 without computing any SMM.
+        """
+        param, robot, labels = self.parameterization, self.robot_model, self.arm_targets
+        robots, arm_arm, n_arms = self.arm_robots, self.arm_arm, len(self.arm_targets)
+        rho = param.as_rho(rho)
+        P, C = np.asarray(tasks.P, dtype=float), np.asarray(tasks.C, dtype=float)
+        n = P.shape[0]
+        bases = param.base_poses(rho)
+        hashes = tuple(r.model_hash for r in robots)
+        if not bool(shoulder_feasible(robot, rho, self.environment, param)):
+            z = np.zeros(n)
+            return DesignEvaluation(0.0, 0.0, 0.0, 0.0, 0.0, n, False, z, z.copy(),
+                                    np.zeros((n, n_arms)), np.zeros((n, n_arms)),
+                                    np.zeros((n, n_arms), bool),
+                                    np.full((n, n_arms, 7), np.nan), bases, None, arm_arm,
+                                    np.zeros(n, bool),
+                                    np.zeros(n) if arm_arm else np.full(n, np.nan), 0.0,
+                                    labels, hashes)
+        settings = self.smm
+        smms = []
+        for arm_robot, geometry, base, targets in zip(
+                robots, self.arm_geometries, bases,
+                self.metric.assignment.targets_per_arm(P, C, param.targets), strict=True):
+            world_to_base = np.linalg.inv(base)
+            obstacles = [o.expressed_in(base) for o in self.environment.filter_obstacles()]
+            generator = make_generator(arm_robot, settings.method, settings.step_deg, geometry,
+                                       settings.continuation)
+            smms.append(compute_smm_batch(arm_robot, world_to_base @ targets, settings.step_deg,
+                                          settings.max_gap_rad, obstacles, generator=generator))
+        md = np.stack([manipulability_density(s) for s in smms], axis=1)
+        m = np.stack([max_manipulability(s) for s in smms], axis=1)
+        reach = np.stack([reachable(s) for s in smms], axis=1)
+        best = np.stack([best_configurations(s) for s in smms], axis=1)
+        pair_md, pair_m = md.min(axis=1), m.min(axis=1)
+        success: np.ndarray = np.asarray(reach.all(axis=1))
+        paper_rate = float(success.mean()) if n else 0.0
+        fraction = np.full(n, np.nan)
+        if arm_arm:
+            pc = pair_compatibility((robots[0], robots[1]), bases, (smms[0], smms[1]), md, m)
+            success, fraction, pair_md, pair_m, best = (
+                pc.pair_feasible, pc.compatible_fraction, pc.md_pair, pc.m_pair, pc.best_q)
+        return DesignEvaluation(
+            success_rate=float(success.mean()) if n else 0.0,
+            md=float(pair_md.mean()) if n else 0.0, m=float(pair_m.mean()) if n else 0.0,
+            tau_md=float(pair_md.sum()), tau_m=float(pair_m.sum()), n_targets=n,
+            shoulders_feasible=True, pair_md=pair_md, pair_m=pair_m, target_md=md,
+            target_m=m, reachable=reach, best_q=best, base_in_world=bases,
+            smm=tuple(smms) if record else None, arm_arm=arm_arm, pair_feasible=success,
+            compatible_fraction=fraction, paper_success_rate=paper_rate, arm_targets=labels,
+            arm_model_hashes=hashes)
+
+    def write_smm_cache(self, path: str | Path, evaluation: DesignEvaluation,
+                        rho: np.ndarray) -> None:
+        """Write the SMM cache (smm/cache.py layout) of `evaluation` (made with record=True,
+        or of an infeasible design) of design `rho` in this model, atomically."""
+        ev, robot, param = evaluation, self.robot_model, self.parameterization
+        attrs = {"design": np.asarray(rho, dtype=float), "design_fields": list(param.fields),
+                 "parameterization": param.name, "n_arms": int(len(ev.arm_targets)),
+                 "step_deg": float(self.smm.step_deg),
+                 "max_gap_rad": float(self.smm.max_gap_rad),
+                 "robot_model_hash": robot.model_hash, "tool_offset": robot.tool_offset,
+                 "robot_name": robot.name, "circular_joints": np.asarray(robot.circular, bool),
+                 "n_targets": int(ev.n_targets), "success_rate": float(ev.success_rate),
+                 "md": float(ev.md), "m": float(ev.m),
+                 "shoulders_feasible": bool(ev.shoulders_feasible)}
+        pairs: dict[str, np.ndarray] = {
+            "md": ev.pair_md, "m": ev.pair_m,
+            "success": np.asarray(np.asarray(ev.reachable, bool).all(axis=1))}
+        hashes = ev.arm_model_hashes
+        arms = [SmmCacheArm(reaches=reaches, base_in_world=ev.base_in_world[k],
+                            target_md=ev.target_md[:, k], target_m=ev.target_m[:, k],
+                            target_reachable=ev.reachable[:, k],
+                            smm=ev.smm[k] if ev.smm is not None else None,
+                            model_hash=hashes[k] if k < len(hashes) else None)
+                for k, reaches in enumerate(ev.arm_targets)]
+        write_smm_cache(path, attrs, pairs, arms)
