@@ -59,19 +59,22 @@ def filter_verdicts() -> Callable[..., tuple[np.ndarray, ...]]:
 def tiny_smm_cache(tmp_path_factory: pytest.TempPathFactory) -> tuple:
     """A 3-pair task set and the SMM cache of the paper's MD design on it at a coarse step:
     (folder with train.h5 and smm.h5, the robot, the task set, the evaluation)."""
-    from smmdesign.environment import Environment, Ridge
-    from smmdesign.metric import SmmSettings, evaluate_design
-    from smmdesign.smm import write_smm_cache
+    from smmdesign.environment import Ridge
+    from smmdesign.metric import MetricSettings
+    from smmdesign.robot.settings import RobotSettings
+    from smmdesign.smm import SmmSettings
+    from smmdesign.study_model import StudyModel
     from smmdesign.task import generate_taskset, write_taskset
 
     rho = np.array([0.3, 0.2, 0.5, 90.0, 25.0])
-    robot = load_xarm7(tool_offset=(0.0, 0.0, 0.172))
+    model = StudyModel(RobotSettings(tool_offset=(0.0, 0.0, 0.172)), smm=SmmSettings(2.0, 0.1),
+                       metric=MetricSettings(arm_arm=False))  # the paper's model
+    robot = model.robot_model
     tasks = generate_taskset(Ridge(), 3, seed=7)
-    settings = SmmSettings(2.0, 0.1)
-    ev = evaluate_design(robot, rho, tasks.P, tasks.C, Environment(), settings, record=True)
+    ev = model.evaluate(rho, tasks, record=True)
     folder = tmp_path_factory.mktemp("tiny_smm")
     write_taskset(folder / "train.h5", tasks)
-    write_smm_cache(folder / "smm.h5", ev, rho, settings, robot)
+    model.write_smm_cache(folder / "smm.h5", ev, rho)
     return folder, robot, tasks, ev
 
 

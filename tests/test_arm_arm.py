@@ -7,7 +7,6 @@ from smmdesign.design import base_poses
 from smmdesign.environment import Environment
 from smmdesign.metric import (
     MetricSettings,
-    evaluate_design,
     manipulability_density,
     max_manipulability,
 )
@@ -152,21 +151,21 @@ def test_far_apart_arms_reduce_to_the_paper(arms, coarse_smms):
     assert np.all(pc.compatible_fraction[both] == 1.0)
 
 
-def test_evaluate_design_arm_arm_switch():
+def test_evaluate_arm_arm_switch():
+    from smmdesign.robot.settings import RobotSettings
+    from smmdesign.smm import SmmSettings
+    from smmdesign.study_model import StudyModel
+
     robot = load_xarm7(tool_offset=(0.0, 0.0, 0.172))
     env = Environment()
     tasks = generate_taskset(env.ridge, 4, seed=1)
-    from smmdesign.metric import SmmSettings
-
     coarse = SmmSettings(2.0, 0.1)
-    paper = evaluate_design(robot, RHO, tasks.P, tasks.C, env, coarse)
-    off = evaluate_design(robot, RHO, tasks.P, tasks.C, env, coarse,
-                          metric=MetricSettings(arm_arm=False))
-    for name in ("pair_md", "pair_m", "best_q", "target_md", "reachable"):
-        assert np.array_equal(getattr(paper, name), getattr(off, name), equal_nan=True)
-    assert (paper.md, paper.m, paper.success_rate) == (off.md, off.m, off.success_rate)
-    on = evaluate_design(robot, RHO, tasks.P, tasks.C, env, coarse, tools=ToolSettings(),
-                         metric=MetricSettings())
+    arm = RobotSettings(tool_offset=(0.0, 0.0, 0.172))
+    paper = StudyModel(arm, env, coarse, MetricSettings(arm_arm=False)).evaluate(RHO, tasks)
+    assert not paper.arm_arm and np.isnan(paper.compatible_fraction).all()
+    assert np.array_equal(paper.pair_feasible, paper.reachable.all(1))
+    on = StudyModel(RobotSettings(tool_offset=arm.tool_offset, tools=ToolSettings()), env,
+                    coarse, MetricSettings()).evaluate(RHO, tasks)
     assert paper.reachable.all(1).any()  # some pair succeeds in the paper model
     assert on.arm_arm and on.paper_success_rate >= on.success_rate
     assert np.all(on.pair_feasible <= on.reachable.all(1))

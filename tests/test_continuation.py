@@ -8,8 +8,9 @@ from scipy.spatial import cKDTree
 
 from smmdesign.environment import Environment, Ridge
 from smmdesign.errors import ConfigError, RobotModelError
-from smmdesign.metric import SmmSettings, evaluate_design, manipulability_density
-from smmdesign.smm import compute_smm, compute_smm_batch
+from smmdesign.metric import MetricSettings, manipulability_density
+from smmdesign.robot.settings import RobotSettings
+from smmdesign.smm import SmmSettings, compute_smm, compute_smm_batch
 from smmdesign.smm.chain_kernel import fk_jacobian
 from smmdesign.smm.continuation import ContinuationSettings, trace_smm
 from smmdesign.smm.continuation_kernel import S_BRANCH_POINTS, S_OPEN
@@ -20,6 +21,7 @@ from smmdesign.smm.generate import (
     make_generator,
 )
 from smmdesign.smm.ik import angle_diff
+from smmdesign.study_model import StudyModel
 from smmdesign.task import generate_taskset
 
 TWO_PI = 2 * np.pi
@@ -209,15 +211,16 @@ def test_branch_points_are_detected_and_traced_through(robot):
     assert np.all(counts[1] >= 1) and np.all(counts[1] <= counts[0])
 
 
-def test_design_evaluation_by_continuation(robot_tool):
+def test_design_evaluation_by_continuation():
     """The metric's batched design path takes the method: on the paper's MD design, the
     continuation SMMs give the closed form's reachability and MD (within 0.5 %, as above) and
     M (within 1 %: a maximum over samples depends on where they fall)."""
     env = Environment()
     tasks = generate_taskset(Ridge(), 6, seed=11)
     rho = np.array([0.3, 0.2, 0.5, 90.0, 25.0])
-    ev = {m: evaluate_design(robot_tool, rho, tasks.P, tasks.C, env, SmmSettings(method=m))
-          for m in ("closed_form", "continuation")}
+    arm = RobotSettings(tool_offset=(0.01, -0.02, 0.12))  # the robot_tool fixture's arm
+    ev = {m: StudyModel(arm, env, SmmSettings(method=m), MetricSettings(arm_arm=False)
+                        ).evaluate(rho, tasks) for m in ("closed_form", "continuation")}
     cf, tr = ev["closed_form"], ev["continuation"]
     assert cf.reachable.sum() >= 6 and np.array_equal(cf.reachable, tr.reachable)
     assert np.allclose(tr.target_md, cf.target_md, rtol=5e-3, atol=0.0)

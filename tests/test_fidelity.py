@@ -21,10 +21,12 @@ from smmdesign.fidelity import (
     heldout_means,
     sr_gaps,
 )
-from smmdesign.metric import ArmAssignment, SmmSettings, evaluate_design
+from smmdesign.metric import ArmAssignment, MetricSettings
 from smmdesign.plots import plot_fidelity
-from smmdesign.robot import load_xarm7
-from smmdesign.task import TaskRegion, TaskSettings
+from smmdesign.robot.settings import RobotSettings
+from smmdesign.smm import SmmSettings
+from smmdesign.study_model import StudyModel
+from smmdesign.task import TaskRegion, TaskSet, TaskSettings
 
 PAPER = (PaperDesign("MD", (0.3, 0.2, 0.5, 90.0, 25.0), 0.039, 1.0, 0.0291, 0.782),
          PaperDesign("E", (0.175, 0.35, 0.4, 0.0, 0.0), 0.022, 0.70, 0.0201, 0.641))
@@ -87,25 +89,26 @@ def test_evaluate_variant_design_uses_the_variant_tasks() -> None:
     env = Environment.from_config({"ridge": {"height": 0.4, "height_is": "semi_axis"}})
     tasks = TaskSettings(n_pairs=4, sigma1=0.0, region=TaskRegion(side="facing"))
     ts = tasks.generate(env.ridge, "heldout_01")
-    robot = load_xarm7(tool_offset=(0.0, 0.0, 0.172))  # the study's default tool
-    ev = evaluate_design(robot, PAPER[0].rho_array, ts.C, ts.P, env,  # arm 0 gets C
-                         SmmSettings(step_deg=2.0))
+    robot = RobotSettings(tool_offset=(0.0, 0.0, 0.172))  # the study's default tool
+    model = StudyModel(robot, env, SmmSettings(step_deg=2.0), MetricSettings(arm_arm=False))
+    ev = model.evaluate(PAPER[0].rho_array, TaskSet(ts.C, ts.P))  # arm 0 gets C
     row = frame.iloc[1]
     assert (row["success_rate"], row["md"], row["m"]) == (ev.success_rate, ev.md, ev.m)
 
 
-def test_arm_assignment_swaps_the_targets(robot) -> None:
+def test_arm_assignment_swaps_the_targets() -> None:
     ts = TaskSettings(n_pairs=3).generate(Environment().ridge, "train")
     rho = np.array([0.3, 0.2, 0.5, 90.0, 25.0])
-    settings = SmmSettings(step_deg=2.0)
-    swapped = evaluate_design(robot, rho, ts.P, ts.C, Environment(), settings,
-                              assignment=ArmAssignment(pepper_arm=1))
-    reference = evaluate_design(robot, rho, ts.C, ts.P, Environment(), settings)
+    arm, settings = RobotSettings(tool_offset=(0.0, 0.0, 0.0)), SmmSettings(step_deg=2.0)
+    swapped = StudyModel(arm, smm=settings, metric=MetricSettings(arm_arm=False, pepper_arm=1)
+                         ).evaluate(rho, ts)
+    reference = StudyModel(arm, smm=settings, metric=MetricSettings(arm_arm=False)
+                           ).evaluate(rho, TaskSet(ts.C, ts.P))
     np.testing.assert_array_equal(swapped.target_md, reference.target_md)
     np.testing.assert_array_equal(swapped.reachable, reference.reachable)
     with pytest.raises(ConfigError, match="pepper_arm"):
         ArmAssignment(pepper_arm=2)
-    assert ArmAssignment.from_config({}).pepper_arm == 0
+    assert MetricSettings.from_config({}).assignment == ArmAssignment(pepper_arm=0)
 
 
 def _frame() -> pd.DataFrame:

@@ -9,14 +9,18 @@ from smmdesign.design import base_poses
 from smmdesign.environment import Environment, Ridge
 from smmdesign.errors import ConfigError
 from smmdesign.metric import (
-    SmmSettings,
-    evaluate_design,
+    MetricSettings,
     manipulability_density,
     max_manipulability,
     reachable,
 )
-from smmdesign.smm import SMM, compute_smm_batch
+from smmdesign.robot.settings import RobotSettings
+from smmdesign.smm import SMM, SmmSettings, compute_smm_batch
+from smmdesign.study_model import StudyModel
 from smmdesign.task import generate_taskset
+
+ROBOT_TOOL = RobotSettings(tool_offset=(0.01, -0.02, 0.12))  # the robot_tool fixture's arm
+PAPER = MetricSettings(arm_arm=False)  # the paper's per-arm model
 
 
 def _smm(target, feasible, mu, weight, n_targets):
@@ -60,7 +64,8 @@ def tasks():
 def test_design_evaluation_is_consistent(robot_tool, tasks):
     env = Environment()
     rho = np.array([0.3, 0.2, 0.5, 90.0, 25.0])
-    ev = evaluate_design(robot_tool, rho, tasks.P, tasks.C, env, SmmSettings(1.0, 0.05))
+    model = StudyModel(ROBOT_TOOL, env, SmmSettings(1.0, 0.05), PAPER)
+    ev = model.evaluate(rho, tasks)
     assert ev.shoulders_feasible and ev.n_targets == 6
     assert np.allclose(ev.pair_md, ev.target_md.min(axis=1))
     assert np.allclose(ev.pair_m, ev.target_m.min(axis=1))
@@ -78,14 +83,12 @@ def test_design_evaluation_is_consistent(robot_tool, tasks):
 
 
 def test_colliding_shoulders_and_unreachable_targets_score_zero(robot_tool, tasks):
-    env = Environment()
+    model = StudyModel(ROBOT_TOOL, Environment(), metric=PAPER)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        inside_ridge = evaluate_design(robot_tool, np.array([0.7, 0.3, 0.2, 0.0, 0.0]),
-                                       tasks.P, tasks.C, env)
+        inside_ridge = model.evaluate(np.array([0.7, 0.3, 0.2, 0.0, 0.0]), tasks)
         far = generate_taskset(Ridge(center=(6.0, 0.0, 0.0)), 4, seed=1)
-        unreachable = evaluate_design(robot_tool, np.array([0.175, 0.35, 0.4, 0.0, 0.0]),
-                                      far.P, far.C, env)
+        unreachable = model.evaluate(np.array([0.175, 0.35, 0.4, 0.0, 0.0]), far)
     assert not inside_ridge.shoulders_feasible
     for ev in (inside_ridge, unreachable):
         assert ev.success_rate == 0.0 and ev.md == 0.0 and ev.m == 0.0 and ev.tau_md == 0.0

@@ -25,14 +25,23 @@ from smmdesign.design import (
 )
 from smmdesign.environment import Environment
 from smmdesign.errors import ConfigError
-from smmdesign.metric import evaluate_design
-from smmdesign.metric.pairing import MetricSettings
+from smmdesign.metric import MetricSettings
 from smmdesign.optimize.baseline import mmc_design_score
 from smmdesign.optimize.evaluator import Evaluator
 from smmdesign.optimize.pso import run_pso
+from smmdesign.robot.settings import RobotSettings
+from smmdesign.study_model import StudyModel
 from smmdesign.task import generate_taskset
 
 PAPER_MD = np.array([0.3, 0.2, 0.5, 90.0, 25.0])
+ARM = RobotSettings(tool_offset=(0.0, 0.0, 0.0))  # the robot fixture's arm
+
+
+def _score(tasks, parameterization=None, arm_arm=False, pepper_arm=0, rho=PAPER_MD):
+    """The design's evaluation in the paper's model (arm_arm off) with this parameterization."""
+    model = StudyModel(ARM, metric=MetricSettings(arm_arm=arm_arm, pepper_arm=pepper_arm),
+                       parameterization=parameterization or DualArmMount())
+    return model.evaluate(rho, tasks)
 
 
 class ArmZeroOnly(Parameterization):
@@ -136,27 +145,22 @@ def test_design_file_round_trip_keeps_the_parameterization(tmp_path):
     assert read_design_json(path)["parameterization"] == DualArmMount()
 
 
-def test_one_arm_scores_like_arm_zero_of_the_dual_mount(robot, tasks):
-    env = Environment()
-    dual = evaluate_design(robot, PAPER_MD, tasks.P, tasks.C, env)
-    one = evaluate_design(robot, PAPER_MD, tasks.P, tasks.C, env,
-                          parameterization=ArmZeroOnly())
+def test_one_arm_scores_like_arm_zero_of_the_dual_mount(tasks):
+    dual = _score(tasks)
+    one = _score(tasks, ArmZeroOnly())
     assert one.target_md.shape == (6, 1) and one.arm_targets == ("P",)
     np.testing.assert_array_equal(one.target_md[:, 0], dual.target_md[:, 0])
     np.testing.assert_array_equal(one.pair_md, dual.target_md[:, 0])
     assert one.success_rate == pytest.approx(dual.reachable[:, 0].mean())
     # arm-arm pairing has nothing to pair with one arm: the same numbers
-    paired = evaluate_design(robot, PAPER_MD, tasks.P, tasks.C, env,
-                             metric=MetricSettings(arm_arm=True),
-                             parameterization=ArmZeroOnly())
+    paired = _score(tasks, ArmZeroOnly(), arm_arm=True)
     np.testing.assert_array_equal(paired.pair_md, one.pair_md)
 
 
 def test_three_arms_take_the_minimum_over_every_arm(robot, tasks):
     env = Environment()
-    three = evaluate_design(robot, PAPER_MD, tasks.P, tasks.C, env, parameterization=ThreeArms())
-    alone = [evaluate_design(robot, PAPER_MD, tasks.P, tasks.C, env, parameterization=OneOf(k))
-             for k in range(3)]
+    three = _score(tasks, ThreeArms())
+    alone = [_score(tasks, OneOf(k)) for k in range(3)]
     for k in range(3):
         np.testing.assert_array_equal(three.target_md[:, k], alone[k].target_md[:, 0])
     expected = np.min([a.target_md[:, 0] for a in alone], axis=0)
@@ -169,10 +173,9 @@ def test_three_arms_take_the_minimum_over_every_arm(robot, tasks):
     on_top.base_poses = lambda rho: np.stack([*base_poses(rho), base_poses(rho)[1]], -3)
     assert shoulder_clearances(robot, PAPER_MD, env, on_top)["arms"] < 0
     assert not shoulder_feasible(robot, PAPER_MD, env, on_top)
-    assert evaluate_design(robot, PAPER_MD, tasks.P, tasks.C, env, parameterization=on_top).md == 0
+    assert _score(tasks, on_top).md == 0
     with pytest.raises(ConfigError, match="'metric.arm_arm'.*3"):
-        evaluate_design(robot, PAPER_MD, tasks.P, tasks.C, env,
-                        metric=MetricSettings(arm_arm=True), parameterization=ThreeArms())
+        StudyModel(ARM, metric=MetricSettings(arm_arm=True), parameterization=ThreeArms())
 
 
 def test_table_shoulder_check_and_pepper_arm(robot, tasks):
@@ -183,9 +186,7 @@ def test_table_shoulder_check_and_pepper_arm(robot, tasks):
     inside = np.array([1.0, 0.0, 0.1, 0.0])  # standing in the ridge
     assert not shoulder_feasible(robot, inside, env, table)
     with pytest.raises(ConfigError, match="metric.pepper_arm = 1"):
-        evaluate_design(robot, np.array([0.3, 0.0, 0.3, 0.0]), tasks.P, tasks.C, env,
-                        metric=MetricSettings(arm_arm=False, pepper_arm=1),
-                        parameterization=table)
+        _score(tasks, table, pepper_arm=1, rho=np.array([0.3, 0.0, 0.3, 0.0]))
 
 
 def test_mmc_baseline_over_one_arm_matches_arm_zero(robot, tasks):

@@ -4,21 +4,26 @@ import h5py
 import numpy as np
 import pytest
 
-from smmdesign.environment import Environment, Ridge
+from smmdesign.environment import Ridge
 from smmdesign.errors import ArtifactError
-from smmdesign.metric import SmmSettings, evaluate_design
-from smmdesign.smm import read_smm_cache, write_smm_cache
+from smmdesign.metric import MetricSettings
+from smmdesign.robot.settings import RobotSettings
+from smmdesign.smm import SmmSettings, read_smm_cache
+from smmdesign.study_model import StudyModel
 from smmdesign.task import generate_taskset
+
+PAPER = MetricSettings(arm_arm=False)  # the paper's per-arm model
 
 
 @pytest.fixture(scope="module")
-def cache_file(tmp_path_factory, robot_tool):
+def cache_file(tmp_path_factory):
     tasks = generate_taskset(Ridge(), 4, seed=3)
     rho = np.array([0.3, 0.2, 0.5, 90.0, 25.0])
-    settings = SmmSettings(2.0, 0.1)
-    ev = evaluate_design(robot_tool, rho, tasks.P, tasks.C, Environment(), settings, record=True)
+    model = StudyModel(RobotSettings(tool_offset=(0.01, -0.02, 0.12)), smm=SmmSettings(2.0, 0.1),
+                       metric=PAPER)
+    ev = model.evaluate(rho, tasks, record=True)
     path = tmp_path_factory.mktemp("smm") / "cache.h5"
-    write_smm_cache(path, ev, rho, settings, robot_tool)
+    model.write_smm_cache(path, ev, rho)
     return path, ev
 
 
@@ -43,11 +48,12 @@ def test_one_arm_cache_and_per_arm_tool_hashes(tmp_path, robot):
     from smmdesign.robot.tool import ToolSettings, attach_tool
 
     tasks = generate_taskset(Ridge(), 3, seed=4)
-    settings, tools = SmmSettings(2.0, 0.1), ToolSettings()
+    tools = ToolSettings()
     rho = np.array([0.3, 0.0, 0.3, 20.0])
-    ev = evaluate_design(robot, rho, tasks.P, tasks.C, Environment(), settings, record=True,
-                         tools=tools, parameterization=TableMount())
-    write_smm_cache(tmp_path / "t.h5", ev, rho, settings, robot, TableMount())
+    model = StudyModel(RobotSettings(tool_offset=(0.0, 0.0, 0.0), tools=tools),
+                       smm=SmmSettings(2.0, 0.1), metric=PAPER, parameterization=TableMount())
+    ev = model.evaluate(rho, tasks, record=True)
+    model.write_smm_cache(tmp_path / "t.h5", ev, rho)
     data = read_smm_cache(tmp_path / "t.h5")
     assert [k for k in data if k.startswith("arm")] == ["arm0"]
     assert data["attrs"]["parameterization"] == "table" and data["attrs"]["n_arms"] == 1

@@ -344,8 +344,7 @@ def test_tasks_and_expert_rules(tmp_path: Path) -> None:
     d = cfg["tasks"]["peduncle_offset"]
     np.testing.assert_allclose(train.C[:, :3, 3], train.P[:, :3, 3] + d * train.P[:, :3, 1],
                                atol=1e-12)
-    study.expert(st.robot, st.environment, st.smm, st.task_metric, st.design, tmp_path / "train.h5",
-                 tmp_path / "E.json")
+    study.expert(st.model, st.design, tmp_path / "train.h5", tmp_path / "E.json")
     design = read_design_json(tmp_path / "E.json")
     np.testing.assert_allclose(design["rho"], [0.175, 0.35, 0.4, 0.0, 0.0])
     assert design["method"] == "E" and design["objective"] == design["md"] >= 0.0
@@ -364,16 +363,15 @@ def test_logged_sends_errors_to_the_log(tmp_path: Path) -> None:
 
 
 def _fake_core(monkeypatch: pytest.MonkeyPatch) -> None:
-    """Stand-ins for evaluate_design / write_smm_cache with the documented interface."""
+    """Stand-ins for StudyModel.evaluate / write_smm_cache with the documented interface."""
     import types
 
     import numpy as np
 
-    import smmdesign.optimize.objective
-    import smmdesign.study.evaluation
+    from smmdesign.study_model import StudyModel
 
-    def evaluate_design(robot, rho, P, C, environment, settings, record=False, **_):
-        n = P.shape[0]
+    def evaluate(self, rho, tasks, record=False):
+        n = tasks.P.shape[0]
         score = float(np.exp(-np.sum(((np.asarray(rho) - [0.3, 0.2, 0.5, 90, 25])
                                       / [0.5, 0.3, 0.5, 90, 90]) ** 2)))
         reach = np.ones((n, 2), bool)
@@ -386,13 +384,12 @@ def _fake_core(monkeypatch: pytest.MonkeyPatch) -> None:
                                      pair_feasible=np.ones(n, bool),
                                      compatible_fraction=np.ones(n), arm_targets=("P", "C"))
 
-    def write_smm_cache(path, evaluation, rho, settings, robot, parameterization=None):
+    def write_smm_cache(self, path, evaluation, rho):
         with h5py.File(path, "w") as f:
             f.attrs["complete"] = True
 
-    for module in (smmdesign.optimize.objective, smmdesign.study.evaluation):
-        monkeypatch.setattr(module, "evaluate_design", evaluate_design)
-    monkeypatch.setattr(smmdesign.study.evaluation, "write_smm_cache", write_smm_cache)
+    monkeypatch.setattr(StudyModel, "evaluate", evaluate)
+    monkeypatch.setattr(StudyModel, "write_smm_cache", write_smm_cache)
 
 
 def test_optimize_and_smm_rules_with_a_fake_core(tmp_path: Path,
@@ -409,8 +406,7 @@ def test_optimize_and_smm_rules_with_a_fake_core(tmp_path: Path,
     st = StudySettings.from_config(load_config(ROOT / "config/test.yaml"))
     study.tasks(st.tasks, st.environment.ridge, "train", tmp_path / "train.h5")
     paths = {k: tmp_path / f"MD_{k}" for k in ("design.json", "history.csv", "cache.h5")}
-    scoring = (st.robot, st.environment, st.smm, st.task_metric)
-    study.optimize(*scoring, st.design, st.pso, "MD", tmp_path / "train.h5",
+    study.optimize(st.model, st.design, st.pso, "MD", tmp_path / "train.h5",
                    paths["design.json"], paths["history.csv"], paths["cache.h5"], threads=1)
     design = read_design_json(paths["design.json"])
     hist = pd.read_csv(paths["history.csv"])
@@ -419,11 +415,11 @@ def test_optimize_and_smm_rules_with_a_fake_core(tmp_path: Path,
     assert design["objective"] == pytest.approx(hist["best_objective"].iloc[-1])
     assert design["evaluations"] <= 8 and paths["cache.h5"].exists()
     # A rerun answers every design from the persistent cache.
-    study.optimize(*scoring, st.design, st.pso, "MD", tmp_path / "train.h5",
+    study.optimize(st.model, st.design, st.pso, "MD", tmp_path / "train.h5",
                    paths["design.json"], paths["history.csv"], paths["cache.h5"], threads=1)
     rerun = read_design_json(paths["design.json"])
     assert rerun["new_evaluations"] == 0 and rerun["evaluations"] == design["evaluations"]
-    study.evaluate(*scoring, "MD", "train", paths["design.json"], tmp_path / "train.h5",
+    study.evaluate(st.model, "MD", "train", paths["design.json"], tmp_path / "train.h5",
                    tmp_path / "smm.h5", tmp_path / "summary.json")
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["split"] == "train" and summary["n_targets"] == 3
@@ -441,8 +437,8 @@ def test_baseline_rule(tmp_path: Path) -> None:
     cfg = load_config(ROOT / "config/test.yaml")
     st = StudySettings.from_config(cfg)
     study.tasks(st.tasks, st.environment.ridge, "train", tmp_path / "train.h5")
-    study.baseline(st.robot, st.environment, st.design, st.baseline, st.task_metric,
-                   tmp_path / "train.h5", tmp_path / "B.json")
+    study.baseline(st.model, st.design, st.baseline, tmp_path / "train.h5",
+                   tmp_path / "B.json")
     design = read_design_json(tmp_path / "B.json")
     budget = cfg["baseline"]["restarts"] * cfg["baseline"]["max_evals_per_restart"]
     assert design["method"] == "B" and 1 <= design["evaluations"] <= budget

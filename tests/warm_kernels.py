@@ -10,10 +10,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from smmdesign.environment import Environment, Ridge
-from smmdesign.metric import SmmSettings, evaluate_design
-from smmdesign.metric.pairing import MetricSettings
-from smmdesign.robot import ToolSettings, load_robot
+from smmdesign.environment import Ridge
+from smmdesign.metric import MetricSettings
+from smmdesign.robot import ToolSettings
+from smmdesign.robot.settings import RobotSettings
+from smmdesign.smm import SmmSettings
+from smmdesign.study_model import StudyModel
 from smmdesign.task import generate_taskset
 
 
@@ -23,9 +25,10 @@ def main() -> None:
     tasks = generate_taskset(Ridge(), 2, seed=1)
     rho = np.array([0.3, 0.35, 0.5, 90.0, 25.0])
     settings = SmmSettings(2.0, 0.1)
-    evaluate_design(load_robot("panda"), rho, tasks.P, tasks.C, Environment(), settings)
-    evaluate_design(load_robot("xarm7"), rho, tasks.P, tasks.C, Environment(), settings,
-                    metric=MetricSettings(arm_arm=True), tools=ToolSettings())
+    StudyModel(RobotSettings(name="panda"), smm=settings,
+               metric=MetricSettings(arm_arm=False)).evaluate(rho, tasks)
+    StudyModel(RobotSettings(tool_offset=(0.0, 0.0, 0.0), tools=ToolSettings()), smm=settings,
+               metric=MetricSettings(arm_arm=True)).evaluate(rho, tasks)
 
 
 if __name__ == "__main__":

@@ -27,7 +27,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 
@@ -54,18 +54,9 @@ from smmdesign.smm.generate import make_generator
 from smmdesign.smm.ik import ArmGeometry
 from smmdesign.smm.settings import SmmSettings
 from smmdesign.smm.sweep import compute_smm_batch
+from smmdesign.task.taskset import TaskSet
 
 MODEL_SECTIONS = ("robot", "environment", "smm", "metric", "design")  # config sections read
-
-
-class Tasks(Protocol):
-    """A task set: pepper frames P and cut frames C in the world, (N, 4, 4) each
-    (smmdesign.task.TaskSet)."""
-
-    @property
-    def P(self) -> np.ndarray: ...  # noqa: N802  (the paper's symbol)
-    @property
-    def C(self) -> np.ndarray: ...  # noqa: N802
 
 
 @dataclass(frozen=True, eq=False)
@@ -204,7 +195,7 @@ class StudyModel:
         return self.metric.arm_arm and len(self.arm_targets) > 1
 
     # ---- the task metric -----------------------------------------------------------------
-    def evaluate(self, rho: np.ndarray, tasks: Tasks, record: bool = False) -> DesignEvaluation:
+    def evaluate(self, rho: np.ndarray, tasks: TaskSet, record: bool = False) -> DesignEvaluation:
         """Generate → Filter → Criterion for every arm of design `rho` on the task set.
 
         Args:

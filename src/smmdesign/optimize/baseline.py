@@ -15,20 +15,21 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 from scipy.optimize import minimize
 
 from smmdesign.errors import ConfigError, SmmDesignError
 from smmdesign.metric.assignment import ArmAssignment
+from smmdesign.metric.settings import MetricSettings
 from smmdesign.optimize.budget import BaselineBudget
 from smmdesign.optimize.mmc import MMCSettings, mmc_reach_many
 from smmdesign.robot.model import Robot
+from smmdesign.task.taskset import TaskSet
 
 if TYPE_CHECKING:
     from smmdesign.design.parameterization import Parameterization
-    from smmdesign.study_model import StudyModel, Tasks
 
 METHODS = ("Powell", "Nelder-Mead")
 _SIMPLEX_STEP = 0.1  # Nelder-Mead initial simplex edge, as a fraction of each bound's width
@@ -148,6 +149,22 @@ def mmc_score_function(robot: Robot, P: np.ndarray, C: np.ndarray, environment: 
     return score_fn
 
 
+class BaselineModel(Protocol):
+    """What the MMC baseline reads of the model being scored: smmdesign.study_model.StudyModel
+    satisfies it. (A protocol, not that class, so that the baseline's code fingerprint does not
+    hold the SMM pipeline it never runs.)"""
+
+    @property
+    def robot_model(self) -> Robot: ...
+    @property
+    def environment(self) -> Any: ...
+    @property
+    def metric(self) -> MetricSettings: ...
+    @property
+    def parameterization(self) -> Parameterization: ...
+    def with_parameterization(self, parameterization: Parameterization) -> BaselineModel: ...
+
+
 class MMCObjective:
     """Picklable baseline score: rho -> Σ min(μ) of the MMC controller's final configurations.
 
@@ -159,7 +176,7 @@ class MMCObjective:
         tasks: The target pairs (a TaskSet: P, C world frames (N, 4, 4)).
     """
 
-    def __init__(self, model: StudyModel, settings: MMCSettings, tasks: Tasks) -> None:
+    def __init__(self, model: BaselineModel, settings: MMCSettings, tasks: TaskSet) -> None:
         self.model, self.settings, self.tasks = model, settings, tasks
 
     def design_score(self, rho: np.ndarray, lazy: bool = True) -> MMCDesignScore:

@@ -21,7 +21,8 @@ import numpy as np
 
 from smmdesign.fingerprint import code_fingerprint
 from smmdesign.metric.task_metric import METRICS
-from smmdesign.study_model import StudyModel, Tasks
+from smmdesign.study_model import StudyModel
+from smmdesign.task.taskset import TaskSet
 
 OBJECTIVE_MODULE = __name__
 SR_TIE = 1e-3  # weight of MD in SR-MD
@@ -79,7 +80,7 @@ class DesignObjective:
 
     model: StudyModel
     metric: str
-    tasks: Tasks
+    tasks: TaskSet
 
     def __post_init__(self) -> None:
         base_metric(self.metric)

@@ -6,22 +6,21 @@ import time
 
 from smmdesign.design import DesignSettings, read_design_json, write_design_json
 from smmdesign.errors import ConfigError
-from smmdesign.optimize.baseline import MMCObjective, baseline_search
+from smmdesign.optimize.baseline import BaselineModel, MMCObjective, baseline_search
 from smmdesign.optimize.baseline_settings import BaselineSettings
 from smmdesign.optimize.budget import BaselineBudget
 from smmdesign.study.common import PathLike, read_tasks
 from smmdesign.study.rule_log import log
-from smmdesign.study_model import StudyModel
 
 
-def baseline(model: StudyModel, design_settings: DesignSettings, settings: BaselineSettings,
+def baseline(model: BaselineModel, design_settings: DesignSettings, settings: BaselineSettings,
              taskset: PathLike, output: PathLike, threads: int = 1, method: str = "B",
              pso_design: PathLike | None = None) -> None:
     """Random-restart local search of the MMC design score within the search space's box.
 
     Args:
-        model: The model (robot, environment, arm assignment; the design settings'
-            parameterization is used).
+        model: The model being scored (a StudyModel: robot, environment, arm assignment;
+            the design settings' parameterization is used).
         method: Name written into the design JSON (B: `baseline.budget`; B-t: equal time).
         pso_design: A PSO design JSON: the search then gets that run's time instead of
             `baseline.budget` — its evaluation seconds spread over the same number of workers

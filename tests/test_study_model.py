@@ -1,0 +1,164 @@
+"""StudyModel: built from config sections or parts, its value semantics and caches, and its
+evaluation against numbers recorded from the former 12-argument evaluate_design."""
+
+import dataclasses
+import json
+import pickle
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from smmdesign.config import default_config
+from smmdesign.design import DualArmMount, TableMount
+from smmdesign.environment import Environment, Ridge
+from smmdesign.errors import ConfigError
+from smmdesign.metric import MetricSettings
+from smmdesign.optimize.objective import DesignObjective
+from smmdesign.robot.settings import RobotSettings
+from smmdesign.robot.tool import ToolSettings
+from smmdesign.smm import SmmSettings
+from smmdesign.study_model import MODEL_SECTIONS, StudyModel
+from smmdesign.task import generate_taskset
+
+REFERENCE = Path(__file__).parent / "data" / "study_model_reference.json"
+DESIGNS = [[0.3, 0.2, 0.5, 90.0, 25.0], [0.25, 0.15, 0.45, 60.0, 10.0],
+           [0.35, 0.25, 0.55, 120.0, 40.0]]
+TABLE_DESIGNS = [[0.3, 0.0, 0.3, 0.0], [0.2, 0.4, 0.5, 90.0]]
+COARSE = SmmSettings(2.0, 0.1)
+
+
+def _reference_models() -> dict[str, tuple[StudyModel, list[list[float]]]]:
+    """The models the reference numbers were recorded in (with evaluate_design, before the
+    StudyModel existed: same robot, tools, metric, assignment and parameterization)."""
+    def dual(robot: RobotSettings, arm_arm: bool, pepper_arm: int = 0) -> StudyModel:
+        return StudyModel(robot, Environment(), COARSE,
+                          MetricSettings(arm_arm=arm_arm, pepper_arm=pepper_arm), DualArmMount())
+
+    return {
+        "paper": (dual(RobotSettings(tool_offset=(0.0, 0.0, 0.172)), False), DESIGNS),
+        "tools_arm_arm": (dual(RobotSettings.from_config({"tools": {}}), True), DESIGNS),
+        "swapped": (dual(RobotSettings(tool_offset=(0.01, -0.02, 0.12)), False, 1), DESIGNS),
+        "panda": (dual(RobotSettings(name="panda"), False), DESIGNS),
+        "table": (StudyModel(RobotSettings(tool_offset=(0.0, 0.0, 0.172)), Environment(), COARSE,
+                             MetricSettings(arm_arm=True), TableMount()), TABLE_DESIGNS),
+    }
+
+
+def test_evaluate_reproduces_the_recorded_numbers_bit_for_bit():
+    """14 designs in 5 models (paper model, tools with arm-arm pairing, swapped arms,
+    continuation on the Panda, a one-arm table mount): every number exactly equal (tolerance
+    0) to what evaluate_design returned for the same inputs."""
+    reference = json.loads(REFERENCE.read_text())
+    tasks = generate_taskset(Ridge(), 5, seed=11)
+    checked = 0
+    for name, (model, designs) in _reference_models().items():
+        for k, rho in enumerate(designs):
+            want = reference[f"{name}/{k}"]
+            ev = model.evaluate(np.array(rho), tasks)
+            for key in ("success_rate", "md", "m", "tau_md", "tau_m", "shoulders_feasible"):
+                assert getattr(ev, key) == want[key], (name, k, key)
+            for key in ("pair_md", "pair_m", "target_md"):
+                assert np.array_equal(getattr(ev, key), np.array(want[key])), (name, k, key)
+            assert np.array_equal(np.nan_to_num(ev.best_q, nan=-99.0), np.array(want["best_q"]))
+            assert list(ev.arm_model_hashes) == want["arm_model_hashes"]
+            checked += 1
+    assert checked == len(reference) == 14
+    # the cases are not trivial: some score, some pair fails, one design has no feasible pair
+    rates = [v["success_rate"] for v in reference.values()]
+    assert max(rates) == 1.0 and min(rates) == 0.0 and any(0 < r < 1 for r in rates)
+
+
+def _sections() -> dict:
+    config = default_config()
+    sections = {k: config[k] for k in MODEL_SECTIONS}
+    sections["environment"] = {**sections["environment"],
+                               "ridge": {**sections["environment"]["ridge"], "height": 0.55}}
+    sections["smm"] = {**sections["smm"], "step_deg": 1.0}
+    sections["metric"] = {"arm_arm": False, "pepper_arm": 1}
+    return sections
+
+
+def test_model_from_config_sections_equals_the_one_from_parts():
+    sections = _sections()
+    from_config = StudyModel.from_config({**sections, "code": "ignored", "cache": "x.h5"})
+    from_parts = StudyModel(robot=RobotSettings.from_config(sections["robot"]),
+                            environment=Environment.from_config(sections["environment"]),
+                            smm=SmmSettings(step_deg=1.0),
+                            metric=MetricSettings(arm_arm=False, pepper_arm=1),
+                            parameterization=DualArmMount())
+    assert from_config == from_parts and hash(from_config) == hash(from_parts)
+    assert from_config.environment.ridge.height == pytest.approx(0.55 / 2)  # h is full_axis
+    assert len({from_config, from_parts}) == 1
+    # a missing section takes its defaults; the config's defaults are the parts' defaults
+    assert StudyModel.from_config({}) == StudyModel()
+    # every section counts
+    for changed in (dataclasses.replace(from_parts, smm=SmmSettings(step_deg=2.0)),
+                    dataclasses.replace(from_parts, metric=MetricSettings(arm_arm=True)),
+                    dataclasses.replace(from_parts, parameterization=TableMount(),
+                                        metric=MetricSettings(arm_arm=False)),
+                    dataclasses.replace(from_parts, environment=Environment()),
+                    dataclasses.replace(from_parts, robot=RobotSettings(name="panda")),
+                    dataclasses.replace(from_parts, robot=RobotSettings(
+                        tool_offset=from_parts.robot.tool_offset))):  # point tools
+        assert changed != from_parts
+    assert from_parts.robot.tools is not None  # the default config's tools
+
+
+@pytest.mark.parametrize(("sections", "field"), [
+    ({"smm": {"step_deg": -1.0}}, "smm.step_deg"),
+    ({"smm": {"resolution": 1.0}}, "smm has unknown keys"),
+    ({"metric": {"arm_arm": "yes"}}, "metric.arm_arm"),
+    ({"metric": {"pepper_arm": 2}}, "metric.pepper_arm"),
+    ({"metric": {"pairing": True}}, "metric has unknown keys"),
+    ({"robot": {"name": "ur5"}}, "robot.name"),
+    ({"robot": {"tool_offset": [0.0, 0.0]}}, "robot.tool_offset"),
+    ({"design": {"parameterization": "gantry"}}, "design.parameterization"),
+    ({"design": {"parameterization": "table"}, "metric": {"pepper_arm": 1}},
+     "metric.pepper_arm = 1"),
+])
+def test_a_bad_section_names_its_field(sections, field):
+    with pytest.raises(ConfigError, match=field.replace(".", r"\.").replace("=", "=")):
+        StudyModel.from_config(sections)
+
+
+def test_parts_of_the_wrong_type_are_refused():
+    with pytest.raises(ConfigError, match="StudyModel.smm"):
+        StudyModel(smm={"step_deg": 1.0})  # type: ignore[arg-type]
+
+
+def test_the_model_is_frozen_and_its_caches_are_not_part_of_equality():
+    model = StudyModel(RobotSettings(tool_offset=(0.0, 0.0, 0.172), tools=ToolSettings()),
+                       smm=COARSE)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        model.smm = SmmSettings()  # type: ignore[misc]
+    fresh = StudyModel(RobotSettings(tool_offset=(0.0, 0.0, 0.172), tools=ToolSettings()),
+                       smm=COARSE)
+    before = hash(model)
+    robot = model.robot_model
+    assert model.robot_model is robot  # loaded once
+    assert len(model.arm_robots) == 2 and model.arm_robots[0] is not robot  # with their tools
+    assert all(g is not None for g in model.arm_geometries)  # the xArm7's closed form
+    assert "robot_model" in vars(model) and "robot_model" not in vars(fresh)
+    assert model == fresh and hash(model) == before == hash(fresh)
+    # pickles (to PSO workers) carry the settings, not the loaded robot
+    copy = pickle.loads(pickle.dumps(model))
+    assert copy == model and "robot_model" not in vars(copy)
+    assert copy.robot_model.model_hash == robot.model_hash
+    # another parameterization shares the loaded robot; the same one is the model itself
+    assert model.with_parameterization(DualArmMount()) is model
+    table = model.with_parameterization(TableMount())
+    assert table.parameterization == TableMount() and table.robot_model is robot
+    assert table != model and table.arm_targets == ("P",)
+
+
+def test_design_objective_scores_through_the_model():
+    model = StudyModel(RobotSettings(tool_offset=(0.0, 0.0, 0.172)), smm=COARSE,
+                       metric=MetricSettings(arm_arm=False))
+    tasks = generate_taskset(Ridge(), 2, seed=3)
+    objective = DesignObjective(model, "SR-MD", tasks)
+    rho = np.array(DESIGNS[0])
+    numbers = pickle.loads(pickle.dumps(objective))(rho)
+    ev = model.evaluate(rho, tasks)
+    assert numbers["md"] == ev.md and numbers["success_rate"] == ev.success_rate
+    assert numbers["objective"] == ev.success_rate + 1e-3 * ev.md
