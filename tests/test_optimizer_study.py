@@ -101,8 +101,8 @@ def test_equal_time_baseline_gets_the_pso_runs_time(tmp_path: Path) -> None:
     st = StudySettings.from_config(load_config(Path(__file__).parents[1] / "config/test.yaml"))
     study.tasks(st.tasks, st.environment.ridge, "train", tmp_path / "train.h5")
     write_design_json(tmp_path / "MD.json", "MD", np.zeros(5), 0.0, 10, 0.5)
-    study.baseline(st.model, st.design, st.baseline, tmp_path / "train.h5", tmp_path / "B-t.json", method="B-t",
-                   pso_design=tmp_path / "MD.json")
+    study.baseline(st.model, st.design, st.baseline, tmp_path / "train.h5",
+                   tmp_path / "B-t.json", method="B-t", pso_design=tmp_path / "MD.json")
     design = read_design_json(tmp_path / "B-t.json")
     assert design["method"] == "B-t" and design["budget_kind"] == "seconds"
     assert design["budget_value"] == 0.5 and design["evaluations"] >= 1

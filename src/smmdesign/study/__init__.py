@@ -1,7 +1,8 @@
 """The study, one module per Snakemake rule (the rules' scripts only unpack `snakemake`).
 
-Each function takes typed settings (built from the config sections the rule declares as params)
-and explicit paths, so it can be called and tested without Snakemake. Progress goes to the
+Each function takes typed settings (built from the config sections the rule declares as params;
+the rules that score designs take the model being scored, smmdesign.study_model.StudyModel) and
+explicit paths, so it can be called and tested without Snakemake. Progress goes to the
 `smmdesign` logger; `logged(path)` sends it and stderr to the rule's log file.
 
 | rule | function | module |
