@@ -129,7 +129,8 @@ baseline:                         # B: Haviland & Corke (2020) controller inside
     safety: 0.05                  # joint-limit damper safety distance [rad]
     damper_gain: 1.0              # joint-limit damper gain [1/s]
     qd_max: 3.14                  # joint speed bound [rad/s]
-    q_start: [0.0, -0.3, 0.0, 0.9, 0.0, 1.2, 0.0]  # start configuration [rad]
+    q_start: null                 # start configuration [rad]; null = the arm's ready one
+    #                             #   (xarm7: [0, -0.3, 0, 0.9, 0, 1.2, 0]; smmdesign.robot.registry)
     stall_steps: 30               # stop when the error stalls this many steps (0 = never)
     error: l2_angle_axis          # e of the slack cost: l2_angle_axis, or l1_rpy (H&C's example)
 

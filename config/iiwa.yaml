@@ -12,6 +12,11 @@ robot:
   tool_offset: null               # the iiwa's default: flange 0.045 m + Robotiq 2F-85 TCP 0.174 m
   tools: null                     # point tools (the tool models are xArm geometry)
 
+baseline:
+  controller:                     # the start of earlier iiwa runs (the xArm7's ready pose), kept
+    q_start: [0.0, -0.3, 0.0, 0.9, 0.0, 1.2, 0.0]  # so that their numbers stay; null = the
+  #                               #   iiwa's ready pose (0, 0.1, 0, -1.2, 0, 1.6, 0)
+
 study:                            # a smaller optimizer study than the xArm7's (time)
   budgets:
     - {n_particles: 30, iterations: 10}

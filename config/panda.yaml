@@ -12,8 +12,8 @@ robot:
   tools: null                     # point tools (the tool models are xArm geometry)
 
 baseline:
-  controller:
-    q_start: [0.0, -0.3, 0.0, -1.8, 0.0, 1.5, 0.0]  # inside the Panda's limits (q4 < -0.07)
+  controller:                     # the start of earlier Panda runs, kept so that their numbers
+    q_start: [0.0, -0.3, 0.0, -1.8, 0.0, 1.5, 0.0]  # stay; null = Franka's ready pose
 
 study:                            # a smaller optimizer study than the xArm7's (time)
   budgets:

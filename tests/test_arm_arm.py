@@ -12,7 +12,7 @@ from smmdesign.metric import (
     max_manipulability,
 )
 from smmdesign.robot import (
-    ToolSettings,
+    ROBOTS,
     attach_tool,
     load_xarm7,
     simple_cutter,
@@ -165,13 +165,13 @@ def test_evaluate_design_arm_arm_switch():
     for name in ("pair_md", "pair_m", "best_q", "target_md", "reachable"):
         assert np.array_equal(getattr(paper, name), getattr(off, name), equal_nan=True)
     assert (paper.md, paper.m, paper.success_rate) == (off.md, off.m, off.success_rate)
-    on = evaluate_design(robot, RHO, tasks.P, tasks.C, env, coarse, tools=ToolSettings(),
-                         metric=MetricSettings())
+    on = evaluate_design(robot, RHO, tasks.P, tasks.C, env, coarse,
+                         tools=ROBOTS["xarm7"].default_tools(), metric=MetricSettings())
     assert paper.reachable.all(1).any()  # some pair succeeds in the paper model
     assert on.arm_arm and on.paper_success_rate >= on.success_rate
     assert np.all(on.pair_feasible <= on.reachable.all(1))
     # Every reported best_q of a successful pair is collision-free in PyBullet.
-    arms = tuple(attach_tool(robot, tool) for tool in ToolSettings().per_arm(0))
+    arms = tuple(attach_tool(robot, tool) for tool in ROBOTS["xarm7"].default_tools().per_arm(0))
     with PyBulletArmPair(arms, on.base_in_world) as ref:
         for i in np.flatnonzero(on.pair_feasible):
             assert ref.clearance(*on.best_q[i], distance=0.5) > 0

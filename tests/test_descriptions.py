@@ -26,8 +26,12 @@ from smmdesign.robot.pybullet_meshes import (
     resolve_pybullet_data,
 )
 from smmdesign.robot.srdf import enabled_link_pairs, read_disabled_pairs
-from smmdesign.smm.filter import SELF_COLLISION_PAIRS
 from smmdesign.smm.geometry import segment_distance
+
+# The link pairs MoveIt's SRDF of the xArm7 keeps enabled (0 = base), typed from MoveIt's
+# official list: an independent reference for the packaged SRDF.
+XARM7_PAIRS = ((0, 4), (0, 5), (0, 6), (0, 7), (1, 5), (1, 6), (1, 7), (2, 4), (2, 5), (2, 6),
+               (2, 7))
 
 DATA = Path(pybullet_data.getDataPath())
 ROBOT_DIR = Path(str(resources.files("smmdesign.robot")))
@@ -198,7 +202,7 @@ def test_srdf_enables_only_non_adjacent_pairs(client: int, robot: str) -> None:
     every = set(itertools.combinations(range(8), 2))
     assert {p for p in every if frozenset(names[k] for k in p) in disabled} == every - set(enabled)
     if robot == "xarm7":
-        assert enabled == SELF_COLLISION_PAIRS  # MoveIt's official list, DESIGN.md §3
+        assert enabled == XARM7_PAIRS  # MoveIt's official list, DESIGN.md §3
 
 
 @pytest.mark.parametrize("robot", ["panda", "iiwa7"])

@@ -11,7 +11,6 @@ import pytest
 from smmdesign.errors import ConfigError
 from smmdesign.optimize import mmc
 from smmdesign.optimize.mmc import (
-    READY_Q,
     MMCSettings,
     mmc_reach,
     mmc_reach_many,
@@ -21,6 +20,7 @@ from smmdesign.optimize.mmc import (
     velocity_bounds,
 )
 from smmdesign.robot import load_xarm7
+from smmdesign.robot.description import ready_configuration
 from smmdesign.robot.hessian import manipulability_jacobian
 
 
@@ -44,7 +44,7 @@ def _rotvec_to_matrix(v: np.ndarray) -> np.ndarray:
 
 
 def test_ready_pose_is_valid(robot):
-    q0 = np.array(READY_Q)
+    q0 = ready_configuration(robot)
     assert robot.within_limits(q0)
     assert robot.manipulability(q0) > 0.03
 
@@ -83,7 +83,7 @@ def test_never_leaves_joint_limits(robot, reached):
 
 def test_joint_limits_hold_along_a_trajectory_that_pushes_a_limit(robot, monkeypatch):
     """Record every iterate of a reach whose target lies beyond joint 4's upper limit."""
-    q_goal = np.array(READY_Q)
+    q_goal = ready_configuration(robot)
     q_goal[3] = robot.joint_limits[3, 1] + 0.3
     seen: list[np.ndarray] = []
 
@@ -181,7 +181,7 @@ def test_start_outside_limits_and_bad_pose_raise(robot):
 
 def test_qp_failure_is_reported_not_raised(robot, monkeypatch):
     monkeypatch.setattr(mmc, "solve_mmc_qp", lambda *args, **kwargs: None)
-    res = mmc_reach(robot, robot.fk(np.array(READY_Q) + 0.2))
+    res = mmc_reach(robot, robot.fk(ready_configuration(robot) + 0.2))
     assert not res.success and res.status == "qp_failed" and res.steps == 0
 
 

@@ -14,8 +14,13 @@ from smmdesign.robot.reference import PyBulletArm
 from smmdesign.robot.registry import non_adjacent_pairs
 from smmdesign.robot.settings import RobotSettings
 from smmdesign.smm import compute_smm_batch
-from smmdesign.smm.filter import XARM7_SELF_COLLISION_PAIRS, self_collision_clearance
+from smmdesign.smm.filter import self_collision_clearance
 from smmdesign.smm.generate import make_generator
+
+# The link pairs MoveIt's SRDF of the xArm7 keeps enabled (0 = base), typed from MoveIt's
+# official list: an independent reference for the packaged SRDF.
+XARM7_PAIRS = ((0, 4), (0, 5), (0, 6), (0, 7), (1, 5), (1, 6), (1, 7), (2, 4), (2, 5), (2, 6),
+               (2, 7))
 
 N_KIN = 300  # configurations for FK and Jacobian
 N_FILTER = 1500  # configurations per robot: enough that both verdicts occur (iiwa7: ~0.6 % collide)
@@ -138,7 +143,7 @@ def test_smm_finds_300_generating_configurations(name):
 def test_named_robots_and_their_defaults():
     xarm = load_robot("xarm7")
     assert xarm.name == "xarm7" and np.array_equal(xarm.tool_offset, [0.0, 0.0, 0.172])
-    assert xarm.self_collision_pairs == XARM7_SELF_COLLISION_PAIRS  # DESIGN.md §3
+    assert xarm.self_collision_pairs == XARM7_PAIRS  # DESIGN.md §3
     assert xarm.circular.tolist() == [True, False, True, False, True, False, True]
     old = load_xarm7(tool_offset=(0.0, 0.0, 0.172))
     for field in ("joint_limits", "parent_to_joint", "tool_offset"):
@@ -188,7 +193,7 @@ def test_user_urdf_pairs_from_its_srdf_or_all_non_adjacent(tmp_path):
     srdf = default_urdf().with_suffix(".srdf")
     (tmp_path / "arm.srdf").write_text(srdf.read_text())
     with_srdf = load_robot(path)
-    assert with_srdf.self_collision_pairs == XARM7_SELF_COLLISION_PAIRS
+    assert with_srdf.self_collision_pairs == XARM7_PAIRS
     assert with_srdf.model_hash != robot.model_hash  # the hash covers the SRDF
 
 

@@ -40,10 +40,11 @@ def test_round_trip_keeps_every_sample(cache_file, robot_tool):
 
 def test_one_arm_cache_and_per_arm_tool_hashes(tmp_path, robot):
     from smmdesign.design import TableMount
-    from smmdesign.robot.tool import ToolSettings, attach_tool
+    from smmdesign.robot.registry import ROBOTS
+    from smmdesign.robot.tool import attach_tool
 
     tasks = generate_taskset(Ridge(), 3, seed=4)
-    settings, tools = SmmSettings(2.0, 0.1), ToolSettings()
+    settings, tools = SmmSettings(2.0, 0.1), ROBOTS["xarm7"].default_tools()
     rho = np.array([0.3, 0.0, 0.3, 20.0])
     ev = evaluate_design(robot, rho, tasks.P, tasks.C, Environment(), settings, record=True,
                          tools=tools, parameterization=TableMount())

@@ -5,7 +5,15 @@ import pytest
 
 from smmdesign.environment import Box, HalfSpace
 from smmdesign.errors import ConfigError
-from smmdesign.robot import Tool, ToolSettings, attach_tool, load_xarm7, simple_cutter, xarm_gripper
+from smmdesign.robot import (
+    ROBOTS,
+    Tool,
+    ToolSettings,
+    attach_tool,
+    load_xarm7,
+    simple_cutter,
+    xarm_gripper,
+)
 from smmdesign.robot.reference import PyBulletArm
 from smmdesign.smm.filter import (
     MOVING_LINKS,
@@ -85,7 +93,7 @@ def test_attach_tool_sets_tcp_and_hash(gripper_arm):
 
 
 def test_tool_settings_from_config():
-    default = ToolSettings.from_config({})
+    default = ToolSettings.from_config({}, ROBOTS["xarm7"].tools)
     assert default.pepper.name == "xarm_gripper" and default.peduncle.name == "cutter"
     assert default.per_arm(1) == (default.peduncle, default.pepper)
     none = ToolSettings.from_config(None)

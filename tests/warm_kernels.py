@@ -13,7 +13,7 @@ import numpy as np
 from smmdesign.environment import Environment, Ridge
 from smmdesign.metric import SmmSettings, evaluate_design
 from smmdesign.metric.pairing import MetricSettings
-from smmdesign.robot import ToolSettings, load_robot
+from smmdesign.robot import ROBOTS, load_robot
 from smmdesign.task import generate_taskset
 
 
@@ -25,7 +25,7 @@ def main() -> None:
     settings = SmmSettings(2.0, 0.1)
     evaluate_design(load_robot("panda"), rho, tasks.P, tasks.C, Environment(), settings)
     evaluate_design(load_robot("xarm7"), rho, tasks.P, tasks.C, Environment(), settings,
-                    metric=MetricSettings(arm_arm=True), tools=ToolSettings())
+                    metric=MetricSettings(arm_arm=True), tools=ROBOTS["xarm7"].default_tools())
 
 
 if __name__ == "__main__":

@@ -21,7 +21,7 @@ import pybullet as pb
 from smmdesign.environment import Environment, HalfSpace
 from smmdesign.environment.transforms import quaternion_xyzw
 from smmdesign.metric import MetricSettings, SmmSettings, evaluate_design
-from smmdesign.robot import Robot, ToolSettings, load_robot, load_xarm7
+from smmdesign.robot import ROBOTS, Robot, load_robot, load_xarm7
 from smmdesign.robot.reference import PyBulletArm
 from smmdesign.smm import SMM, compute_smm_batch
 from smmdesign.smm.continuation import trace_smm
@@ -174,7 +174,7 @@ def run(quick: bool = False) -> dict[str, Any]:
     out["design_eval_s"] = t_eval
     out["design_eval_samples"] = int(sum(len(s) for s in ev.smm))
     # The same evaluation with the default tools and the arm-arm check (metric.arm_arm: true).
-    tools, paired = ToolSettings(), MetricSettings(arm_arm=True)
+    tools, paired = ROBOTS["xarm7"].default_tools(), MetricSettings(arm_arm=True)
     evaluate_design(robot, PAPER_MD_DESIGN, tasks.P, tasks.C, env, settings, geometry=geom,
                     metric=paired, tools=tools)
     t_pair, ev_pair = _median_time(lambda: evaluate_design(

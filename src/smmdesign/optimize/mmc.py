@@ -43,12 +43,10 @@ import numpy as np
 import qpsolvers
 
 from smmdesign.errors import ConfigError
+from smmdesign.robot.description import ready_configuration
 from smmdesign.robot.hessian import jacobian_and_hessian_from_links, manipulability_jacobian_from
 from smmdesign.robot.model import N_JOINTS, Robot, manipulability_of
 
-# Start ("ready") configuration: elbow and wrist bent, tool 0.39 m ahead of and 0.41 m above the
-# base, pointing down; inside the xArm7 limits, μ ≈ 0.057.
-READY_Q = (0.0, -0.3, 0.0, 0.9, 0.0, 1.2, 0.0)
 ERRORS = ("l2_angle_axis", "l1_rpy")  # definitions of the scalar spatial error e
 _DIAG = np.arange(N_JOINTS + 6)
 
@@ -68,7 +66,8 @@ class MMCSettings:
         safety: Damper safety distance d_s [rad] (≥ 0).
         damper_gain: Damper gain g [1/s] (> 0, g·dt < influence − safety).
         qd_max: Joint speed limit [rad/s] (> 0), the same for every joint.
-        q_start: Start configuration [rad], 7 values within the joint limits.
+        q_start: Start configuration [rad], 7 values within the joint limits; None = the
+            arm's ready configuration (robot.description.ready_configuration).
         stall_steps: Stop early when the spatial error has not dropped by 0.1 % over this many
             steps (≥ 0; 0 disables).
         error: Definition of the scalar spatial error e, one of ERRORS (see the module text).
@@ -84,7 +83,7 @@ class MMCSettings:
     safety: float = 0.05
     damper_gain: float = 1.0
     qd_max: float = 3.14
-    q_start: tuple[float, ...] = READY_Q
+    q_start: tuple[float, ...] | None = None
     stall_steps: int = 30
     error: str = "l2_angle_axis"
 
@@ -114,9 +113,11 @@ class MMCSettings:
             raise ConfigError(f"MMCSettings.damper_gain·dt must be < influence − safety = "
                               f"{self.influence - self.safety:g} rad, got "
                               f"{self.damper_gain * self.dt:g}")
+        if self.q_start is None:  # the arm's ready configuration, resolved per robot
+            return
         q0 = np.asarray(self.q_start, dtype=float)
         if q0.shape != (N_JOINTS,) or not np.all(np.isfinite(q0)):
-            raise ConfigError(f"MMCSettings.q_start must be 7 finite angles [rad], got "
+            raise ConfigError(f"MMCSettings.q_start must be 7 finite angles [rad] or None, got "
                               f"{self.q_start!r}")
         object.__setattr__(self, "q_start", tuple(float(v) for v in q0))  # hashable, exact
 
@@ -254,10 +255,17 @@ def solve_mmc_qp(jac: np.ndarray, jm: np.ndarray, nu: np.ndarray, err_norm: floa
     return None
 
 
-def _start(robot: Robot, settings: MMCSettings) -> np.ndarray:
-    q0 = np.asarray(settings.q_start, dtype=float)
+def start_configuration(robot: Robot, settings: MMCSettings) -> np.ndarray:
+    """Where every reach starts [rad], (7,): settings.q_start, or the robot's ready
+    configuration (its description's) when that is None.
+
+    Raises:
+        ConfigError: When the start is outside the robot's joint limits.
+    """
+    q0 = (ready_configuration(robot) if settings.q_start is None
+          else np.asarray(settings.q_start, dtype=float))
     if not robot.within_limits(q0):
-        raise ConfigError(f"MMCSettings.q_start {settings.q_start!r} is outside the joint limits "
+        raise ConfigError(f"MMCSettings.q_start {q0.tolist()!r} is outside the joint limits "
                           f"{robot.joint_limits.tolist()}")
     return q0
 
@@ -285,7 +293,7 @@ def mmc_reach(robot: Robot, pose_in_base: np.ndarray,
     target = _check_pose(pose_in_base, "pose_in_base")
     if target.shape != (4, 4):
         raise ConfigError(f"pose_in_base must be one 4x4 pose, got shape {target.shape}")
-    q = _start(robot, settings).copy()
+    q = start_configuration(robot, settings).copy()
     ang_tol = math.radians(settings.ang_tol_deg)
     best, best_step = math.inf, 0
     status, steps = "max_steps", 0
@@ -337,7 +345,7 @@ def mmc_reach_many(robot: Robot, poses_in_base: np.ndarray,
     if poses.ndim != 3:
         raise ConfigError(f"poses_in_base must have shape (N, 4, 4), got {poses.shape}")
     n = poses.shape[0]
-    q = np.tile(_start(robot, settings), (n, 1))
+    q = np.tile(start_configuration(robot, settings), (n, 1))
     success = np.zeros(n, dtype=bool)
     mu = np.zeros(n)
     ang_tol = math.radians(settings.ang_tol_deg)

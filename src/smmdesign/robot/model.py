@@ -12,7 +12,6 @@ import tempfile
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -23,15 +22,11 @@ from smmdesign.errors import RobotModelError
 from smmdesign.robot.pybullet_meshes import loadable_urdf_text, uses_pybullet_data
 
 if TYPE_CHECKING:
+    from smmdesign.robot.description import RobotDescription
     from smmdesign.robot.tool import Tool
 
 N_JOINTS = 7
 CIRCULAR_RANGE = 2 * np.pi - 1e-9  # a joint with a range this wide has every angle mod 2π
-
-
-def default_urdf() -> Path:
-    """Path of the package's own xArm7 URDF (mesh visuals, capsule collision geometry)."""
-    return Path(str(resources.files("smmdesign.robot") / "xarm7.urdf"))
 
 
 def load_urdf_body(client: int, urdf: str | Path, visual: bool = False,
@@ -82,31 +77,6 @@ def load_urdf_body(client: int, urdf: str | Path, visual: bool = False,
         return int(pb.loadURDF(str(path), flags=pb.URDF_IGNORE_VISUAL_SHAPES, **kwargs))
 
 
-MESH_ROBOTS = ("xarm7",)  # robots whose official visual meshes ship with the package
-
-
-def mesh_dir(robot: str = "xarm7") -> Path:
-    """Folder of a robot's official visual meshes shipped inside the package.
-
-    For the xArm7: `link_base.stl`, `link1.stl` ... `link7.stl` and `end_tool.stl` (binary STL,
-    metres, each in its link frame) from UFACTORY's xarm_ros, with `LICENSE-xarm_ros.txt`
-    (BSD-3-Clause) beside them.
-
-    Args:
-        robot: Robot name, one of `MESH_ROBOTS`.
-
-    Returns:
-        Path of the folder `smmdesign/robot/meshes/<robot>/`.
-
-    Raises:
-        RobotModelError: If `robot` is not one of `MESH_ROBOTS`.
-    """
-    if robot not in MESH_ROBOTS:
-        raise RobotModelError(f"mesh_dir: robot = {robot!r} has no packaged meshes; "
-                              f"allowed: {', '.join(MESH_ROBOTS)}")
-    return Path(str(resources.files("smmdesign.robot") / "meshes" / robot))
-
-
 def _quat_to_matrix(q: tuple[float, ...]) -> np.ndarray:
     return np.array(pb.getMatrixFromQuaternion(q), dtype=float).reshape(3, 3)
 
@@ -148,6 +118,8 @@ class Robot:
         name: The robot's name ('xarm7', 'panda', 'iiwa7' or a user URDF's file stem).
         self_collision_pairs: Link pairs (0 = base, i = link i; i < j) checked for
             self-collision (robot.registry: from the SRDF, else every non-adjacent pair).
+        description: The arm's further facts (ready configuration, default tools, meshes,
+            closed form: robot.description), or None for a robot built by hand.
     """
 
     urdf_path: Path
@@ -160,6 +132,7 @@ class Robot:
     tool: Tool | None = field(default=None)
     name: str = field(default="custom")
     self_collision_pairs: tuple[tuple[int, int], ...] = field(default=())
+    description: RobotDescription | None = field(default=None, compare=False)
 
     @property
     def circular(self) -> np.ndarray:

@@ -8,9 +8,17 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from smmdesign.errors import ConfigError
+from smmdesign.errors import ConfigError, RobotModelError
+from smmdesign.robot.description import RobotDescription
 from smmdesign.robot.model import Robot
-from smmdesign.robot.registry import ROBOT_NAMES, ROBOTS, default_tool_offset, load_robot
+from smmdesign.robot.registry import (
+    DEFAULT_ROBOT,
+    ROBOT_NAMES,
+    ROBOTS,
+    default_tool_offset,
+    description_of,
+    load_robot,
+)
 from smmdesign.robot.tool import ToolSettings
 
 
@@ -27,15 +35,15 @@ class RobotSettings:
             its standard gripper's TCP for a named arm, (0, 0, 0) for a URDF). Of the bare arm:
             tools with geometry bring their own TCP.
         tools: The tools with collision geometry of the two arms (None: point tools at
-            tool_offset, the paper's model). The default tools (robot.tool.xarm_gripper,
-            simple_cutter) are xArm geometry and refused on other arms; tools given as
-            capsules work on any arm.
+            tool_offset, the paper's model). The default tools are the arm's description's
+            (robot.description), refused on an arm without them; tools given as capsules
+            work on any arm.
     """
 
     urdf: str | None = None
     tool_offset: tuple[float, float, float] = None  # type: ignore[assignment]  # None: default
     tools: ToolSettings | None = None
-    name: str = "xarm7"
+    name: str = DEFAULT_ROBOT
 
     def __post_init__(self) -> None:
         if self.urdf is not None and not isinstance(self.urdf, str):
@@ -59,23 +67,17 @@ class RobotSettings:
         """From the validated config section `robot`.
 
         Raises:
-            ConfigError: Naming the field; in particular `robot.tools` with a default (xArm)
-                tool on an arm other than the xArm7.
+            ConfigError: Naming the field; in particular `robot.tools` with a default tool on
+                an arm whose description has no default tool models.
         """
         name = section.get("name", cls.name)
         urdf = section.get("urdf")
         raw_tools = section.get("tools")
-        tools = ToolSettings.from_config(raw_tools)
-        if raw_tools is not None and (urdf is not None or name != "xarm7"):
-            defaulted = [key for key in ("pepper", "peduncle")
-                         if raw_tools.get(key, "default") == "default"]
-            if defaulted:
-                arm = f"robot.urdf = {urdf!r}" if urdf is not None else f"robot.name = {name!r}"
-                raise ConfigError(
-                    f"config field 'robot.tools.{defaulted[0]}': the default tools model the "
-                    f"xArm Gripper and a cutter on the xArm7 flange, not for {arm}; set "
-                    "robot.tools to null (point tools at robot.tool_offset) or give the tool's "
-                    "capsules in the flange frame")
+        arm = f"robot.urdf = {urdf!r}" if urdf is not None else f"robot.name = {name!r}"
+        defaults = None
+        if raw_tools is not None and (urdf is not None or name in ROBOT_NAMES):
+            defaults = _description(urdf if urdf is not None else name).tools
+        tools = ToolSettings.from_config(raw_tools, defaults, arm)
         offset = section.get("tool_offset")
         return cls(urdf=urdf, name=name,
                    tool_offset=None if offset is None else tuple(offset),  # type: ignore[arg-type]
@@ -84,8 +86,21 @@ class RobotSettings:
     @property
     def urdf_path(self) -> Path:
         """The URDF file: `urdf`, or the named robot's packaged one (what renders draw)."""
-        return Path(self.urdf) if self.urdf is not None else ROBOTS[self.name].path
+        return Path(self.urdf) if self.urdf is not None else ROBOTS[self.name].urdf
+
+    @property
+    def description(self) -> RobotDescription:
+        """The arm's description (robot.registry.description_of), without loading the URDF;
+        a URDF's ready configuration is resolved only by `load`."""
+        return _description(self.urdf if self.urdf is not None else self.name)
 
     def load(self) -> Robot:
         """The robot model (PyBullet-read tables): robot.registry.load_robot."""
         return load_robot(self.urdf if self.urdf is not None else self.name, self.tool_offset)
+
+
+def _description(name_or_urdf: str) -> RobotDescription:
+    try:
+        return description_of(name_or_urdf)
+    except RobotModelError as exc:
+        raise ConfigError(f"config field 'robot.urdf': {exc}") from exc

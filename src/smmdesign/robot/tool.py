@@ -1,7 +1,9 @@
 """End-effector tools with collision geometry: capsules in the flange frame, the TCP, and the
 links of their own arm each tool capsule may touch.
 
-The default gripper (on the arm that grasps P) is modelled on the UFACTORY xArm Gripper. Its
+An arm's default tool models are its description's (robot.description: `tools`); only the
+xArm7 has them (robot.registry). Its default gripper (on the arm that grasps P) is modelled on
+the UFACTORY xArm Gripper. Its
 TCP, 172 mm along the flange z axis, is the xArm Gripper's published TCP offset (UFACTORY xArm
 Gripper user manual / xArm Studio's gripper TCP preset) and our `robot.tool_offset` default; its
 stroke, 0 to 86 mm, is from the same datasheet. The body and finger sizes below are ESTIMATES
@@ -16,7 +18,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -133,22 +135,40 @@ def simple_cutter() -> Tool:
                 allowed_links=((6, 7), (7,)))
 
 
+ToolFactories = tuple[Callable[[], Tool], Callable[[], Tool]]  # (pepper, peduncle) defaults
+
+
 @dataclass(frozen=True, eq=False)
 class ToolSettings:
     """The tools of the two arms (config `robot.tools`); None = the paper's point tool.
 
     Attributes:
-        pepper: Tool of the arm that grasps P (metric.pepper_arm); the xArm Gripper model.
-        peduncle: Tool of the arm that cuts at C; the simple cutter.
+        pepper: Tool of the arm that grasps P (metric.pepper_arm), e.g. the arm's default
+            gripper model (its description's).
+        peduncle: Tool of the arm that cuts at C, e.g. the arm's default cutter.
     """
 
-    pepper: Tool | None = dataclasses.field(default_factory=xarm_gripper)
-    peduncle: Tool | None = dataclasses.field(default_factory=simple_cutter)
+    pepper: Tool | None
+    peduncle: Tool | None
 
     @classmethod
-    def from_config(cls, section: Mapping[str, Any] | None) -> ToolSettings:
+    def defaults(cls, factories: ToolFactories) -> ToolSettings:
+        """The default tools of an arm from its description's factories
+        (robot.description.RobotDescription.tools)."""
+        return cls(factories[0](), factories[1]())
+
+    @classmethod
+    def from_config(cls, section: Mapping[str, Any] | None,
+                    defaults: ToolFactories | None = None,
+                    arm: str = "this arm") -> ToolSettings:
         """From `robot.tools`: null = no tools; `{pepper: ..., peduncle: ...}`, each a tool
         mapping, 'default' or null; a missing key takes the default tool.
+
+        Args:
+            section: The config section `robot.tools`.
+            defaults: The arm's default tool models (its description's `tools`), or None
+                when it has none: then 'default' (or a missing key) is refused.
+            arm: How the error message names the arm, e.g. "robot.name = 'panda'".
 
         Raises:
             ConfigError: Naming the key path and the bad value.
@@ -162,10 +182,15 @@ class ToolSettings:
             raise ConfigError(f"robot.tools has unknown keys {unknown}; allowed: ['peduncle', "
                               "'pepper']")
         out: list[Tool | None] = []
-        for key, default in (("pepper", xarm_gripper), ("peduncle", simple_cutter)):
+        for k, key in enumerate(("pepper", "peduncle")):
             value = section.get(key, "default")
+            if value == "default" and defaults is None:
+                raise ConfigError(
+                    f"config field 'robot.tools.{key}': {arm} has no default tool models (only "
+                    "an arm whose description has them); set robot.tools to null (point tools "
+                    "at robot.tool_offset) or give the tool's capsules in the flange frame")
             if value == "default":
-                out.append(default())
+                out.append(defaults[k]())  # type: ignore[index]
             elif value is None:
                 out.append(None)
             else:

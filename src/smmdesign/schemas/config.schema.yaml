@@ -619,12 +619,15 @@ properties:
             exclusiveMinimum: 0
             default: 3.14
           q_start:
-            description: Start configuration of every controller run [rad], 7 values within the limits.
-            type: array
+            description: >-
+              Start configuration of every controller run [rad], 7 values within the limits,
+              or null for the arm's ready configuration (its description's,
+              smmdesign.robot.registry; the mid-range of each joint's limits for a robot.urdf).
+            type: ["array", "null"]
             items: {type: number}
             minItems: 7
             maxItems: 7
-            default: [0.0, -0.3, 0.0, 0.9, 0.0, 1.2, 0.0]
+            default: null
           stall_steps:
             description: Stop when the position error has not dropped 0.1 % in this many steps (0 = never).
             type: integer

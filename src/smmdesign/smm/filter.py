@@ -10,12 +10,6 @@ import numpy as np
 from smmdesign.robot.model import Robot
 from smmdesign.smm.geometry import segment_distance
 
-# Link pairs that MoveIt's SRDF keeps enabled for the xArm7 (0 = base): DESIGN.md §3. Each
-# robot carries its own (Robot.self_collision_pairs, from its SRDF); this is the xArm7's, for
-# reference and tests.
-XARM7_SELF_COLLISION_PAIRS: tuple[tuple[int, int], ...] = (
-    (0, 4), (0, 5), (0, 6), (0, 7), (1, 5), (1, 6), (1, 7), (2, 4), (2, 5), (2, 6), (2, 7))
-SELF_COLLISION_PAIRS = XARM7_SELF_COLLISION_PAIRS  # former name (the xArm7's only)
 MOVING_LINKS = (1, 2, 3, 4, 5, 6, 7)  # every link of a 7-DOF arm but the base
 
 

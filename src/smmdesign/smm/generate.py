@@ -119,7 +119,12 @@ def wrap_low_of(joint_limits: np.ndarray) -> np.ndarray:
 
 
 def closed_form_applies(robot: Robot) -> bool:
-    """True where the robot has the xArm7 structure the closed form needs (ik.ArmGeometry)."""
+    """True where the closed form applies: the robot's description says so, else (no
+    description, or it leaves the question open) where the robot has the structure the closed
+    form needs (ik.ArmGeometry)."""
+    said = robot.description.closed_form if robot.description is not None else None
+    if said is not None:
+        return said
     try:
         ArmGeometry.from_robot(robot)
     except RobotModelError:
@@ -134,7 +139,7 @@ def make_generator(robot: Robot, method: str = "auto", step_deg: float = 0.5,
 
     Args:
         robot: The arm.
-        method: 'auto' (closed form where the structure allows it, else continuation),
+        method: 'auto' (closed form where it applies: closed_form_applies, else continuation),
             'closed_form' (raises RobotModelError for other structures) or 'continuation'.
         step_deg: q7 grid step of the closed form [deg].
         geometry: Precomputed closed-form constants of `robot`.
@@ -142,7 +147,7 @@ def make_generator(robot: Robot, method: str = "auto", step_deg: float = 0.5,
     """
     if method not in METHODS:
         raise ConfigError(f"smm.method must be one of {METHODS}, got {method!r}")
-    if method == "continuation":
+    if method == "continuation" or (method == "auto" and not closed_form_applies(robot)):
         return ContinuationGenerator.from_robot(robot, continuation)
     if geometry is None:
         try:
