@@ -116,7 +116,7 @@ def _semantic_errors(cfg: dict[str, Any]) -> list[str]:
         path = Path(urdf)
         if not path.is_file():
             out.append(f"config field 'robot.urdf': {urdf!r} is not a readable file; expected "
-                       "the path of a URDF file or null for the package's xArm7")
+                       "the path of a URDF file or null for the packaged arm robot.name")
         else:
             try:
                 head = path.read_bytes()

@@ -2,7 +2,7 @@
 
 Each arm's immobile part is what does not move whatever the joint angles: the base capsules
 (link 0) plus one q1-invariant capsule along the joint-1 axis from the base origin to the shoulder
-point S (link 2's origin projected on axis 1: the xArm7's origin of links 1 and 2, where axes
+point S (link 2's origin projected on axis 1: the paper's arm's origin of links 1 and 2, where axes
 1, 2, 3 meet), as thick as link 1's thickest capsule. A design whose immobile parts touch the
 ridge, the ground or each other has tau = 0 (paper Sec. III). Any parameterization: every
 arm's immobile part is checked against the environment, and every two arms' against each other.
@@ -35,8 +35,8 @@ def immobile_capsules(robot: Robot) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     base = caps.link == 0
     link1 = caps.link == 1
     rest = robot.link_poses(np.zeros(7))
-    # S: link 2's origin projected on axis 1 (where axes 1 and 2 meet on the xArm7 and the
-    # Panda, at link 1's origin; on the iiwa 0.2 m above it). q1-invariant, like axis 1.
+    # S: link 2's origin projected on axis 1 (where axes 1 and 2 meet on the paper's arm and
+    # the Panda, at link 1's origin; on the iiwa 0.2 m above it). q1-invariant, like axis 1.
     origin, axis = rest[1, :3, 3], rest[1, :3, 2]
     shoulder = origin + float(np.dot(rest[2, :3, 3] - origin, axis)) * axis
     r_axis = float(caps.radius[link1].max()) if np.any(link1) else float(caps.radius.max())

@@ -7,6 +7,7 @@ order by chaining the pieces of each branch (joint-space distances, circular joi
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -16,9 +17,14 @@ import numpy as np
 from smmdesign.errors import ConfigError
 from smmdesign.io import atomic_path
 
-# The xArm7's circular joints (1, 3, 5, 7: 4π ranges), for caches written before the cache
-# recorded the robot's own (attribute `circular_joints`, Robot.circular).
-XARM7_CIRCULAR = np.array([True, False, True, False, True, False, True])
+
+@functools.cache
+def legacy_circular() -> np.ndarray:
+    """The default arm's circular joints (Robot.circular), for caches written before the cache
+    recorded the robot's own (attribute `circular_joints`): those were all of that arm."""
+    from smmdesign.robot.registry import DEFAULT_ROBOT, load_robot
+
+    return load_robot(DEFAULT_ROBOT).circular
 
 STAGE_NAMES = {1: "joint limits", 2: "self-collision", 3: "ground / obstacle"}
 STAGE_GREY = {1: "0.78", 2: "0.55", 3: "0.30"}
@@ -58,9 +64,9 @@ def curve_order(q: np.ndarray, branch: np.ndarray, jump: float = 0.3,
     one with an end nearest to the current end (reversed if need be). Returns the order (K,)
     and the arc length s (K,) [rad] of each ordered sample (cumulative joint-space distance).
     `circular` (7,) bool: the robot's joints compared modulo 2π (Robot.circular); the
-    xArm7's when None.
+    default arm's (legacy_circular) when None.
     """
-    circ = XARM7_CIRCULAR if circular is None else np.asarray(circular, bool)
+    circ = legacy_circular() if circular is None else np.asarray(circular, bool)
     k = q.shape[0]
     if k == 0:
         return np.zeros(0, int), np.zeros(0)
@@ -84,7 +90,9 @@ def arm_manifold(cache: Mapping[str, Any], arm: int, pair: int) -> dict[str, np.
     """One arm's SMM of one pair in curve order: q (K, 7), s (K,) [rad] with components laid
     end to end (a gap of 5 % between them), component, stage, feasible and mu (K,)."""
     g = cache[f"arm{arm}"]
-    circular = np.asarray(cache.get("attrs", {}).get("circular_joints", XARM7_CIRCULAR), bool)
+    attrs = cache.get("attrs", {})
+    circular = np.asarray(attrs["circular_joints"] if "circular_joints" in attrs
+                          else legacy_circular(), bool)
     sel = np.flatnonzero(np.asarray(g["target"]) == pair)
     parts = []
     offset = 0.0
@@ -225,7 +233,7 @@ def write_ghost_render(output: str | Path, cache_path: str | Path, taskset_path:
         tool_offset: Tool point in the flange frame [m]; the cache's when None.
         width: Image width [px].
         height: Image height [px].
-        urdf: The arm's URDF; the package's xArm7 when None.
+        urdf: The arm's URDF; the default arm's (robot.default_urdf) when None.
     """
     import matplotlib
 

@@ -78,7 +78,7 @@ def tool_parts(tool_offset: np.ndarray) -> list[tuple[str, np.ndarray, np.ndarra
     A parallel gripper / cutter silhouette scaled to the tool point: a housing over the first
     60 % of the flange-to-tool-point distance, then two fingers up to the tool point. The
     boxes are aligned with the flange axes; the tool point is assumed to lie on the flange z
-    axis (as for the xArm Gripper); an off-axis offset still ends the fingers at its height.
+    axis (as for the packaged grippers); an off-axis offset still ends the fingers at its height.
     """
     reach = float(np.linalg.norm(tool_offset))
     if reach < 1e-6:

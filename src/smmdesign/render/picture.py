@@ -65,7 +65,7 @@ def render_scene(scene: Scene, width: int = 1600, height: int = 1200,
         width: Image width [px], 16 to 4096.
         height: Image height [px], 16 to 4096.
         camera: Viewpoint; when None, the camera of `view` framed on the scene.
-        urdf: The arm's URDF; the package's xArm7 when None.
+        urdf: The arm's URDF; the default arm's (robot.default_urdf) when None.
         view: 'three_quarter' or 'top' (used when camera is None).
 
     Returns:
@@ -83,7 +83,7 @@ def render_views(scene: Scene, views: tuple[tuple[str, int, int], ...],
     Args:
         scene: What to draw.
         views: (view name, width [px], height [px]) per image; names as in `camera_for`.
-        urdf: The arm's URDF; the package's xArm7 when None.
+        urdf: The arm's URDF; the default arm's (robot.default_urdf) when None.
         cameras: Explicit cameras, one per view (the names are then ignored).
 
     Returns:

@@ -18,6 +18,7 @@ import pybullet as pb
 from smmdesign.errors import ConfigError
 from smmdesign.render.markers import add_axes, add_box, add_rod, add_sphere, add_tool, visual_body
 from smmdesign.robot.model import load_urdf_body
+from smmdesign.robot.registry import DEFAULT_ROBOT, default_tool_offset
 
 RIDGE_RGBA = (0.30, 0.62, 0.25, 1.0)  # canopy green
 FRAME_RGBA = (0.35, 0.35, 0.38, 1.0)  # the mounting frame (torso)
@@ -30,7 +31,7 @@ STEM_RGBA = (0.16, 0.36, 0.10, 1.0)  # peduncle, P to C
 ARM_TINT = ((0.20, 0.40, 0.85, 1.0), (0.85, 0.55, 0.15, 1.0),  # arm 0 blue-ish, arm 1 amber
             (0.35, 0.65, 0.35, 1.0), (0.65, 0.35, 0.65, 1.0))  # arms 2, 3: green, purple
 UNREACHABLE_RGBA = (0.6, 0.6, 0.6, 1.0)  # an arm without a configuration, drawn at q = 0
-DEFAULT_TOOL_OFFSET = (0.0, 0.0, 0.172)  # [m] the xArm Gripper's tool point on the flange
+DEFAULT_TOOL_OFFSET = default_tool_offset(DEFAULT_ROBOT)  # [m] the default arm's tool point
 
 
 @dataclass(frozen=True)
@@ -184,7 +185,7 @@ def _add_arm(client: int, urdf: Path, base_in_world: np.ndarray, q: np.ndarray,
              rgba: tuple[float, ...] | None = None, links: str = "all") -> list[int]:
     """Load the arm at its base pose in configuration q, with its tool; returns the body ids.
 
-    The links keep the URDF's colours (xArm white) except the base, tinted with the arm's
+    The links keep the URDF's colours except the base, tinted with the arm's
     colour so that the two arms read apart; `rgba` colours every link and the tool instead.
     An arm whose q has NaN is drawn grey at q = 0. `links` = 'moving' draws links 1-6 only,
     'fixed' the base, link 7 and the tool only (a link of alpha 0 is not drawn).

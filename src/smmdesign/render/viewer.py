@@ -21,7 +21,7 @@ from smmdesign.render.markers import tool_parts
 from smmdesign.render.meshes import Mesh, box_mesh, link_meshes
 from smmdesign.render.scene import RidgeGeometry, ridge_mesh
 
-ARM_COLOURS = ("#dfe3ea", "#efe4d6")  # xArm white, tinted per arm
+ARM_COLOURS = ("#dfe3ea", "#efe4d6")  # white links, tinted per arm
 BASE_COLOURS = ("#3366d9", "#d98c26")  # the arms' base tint (as in the renders)
 
 _SCRIPT = """

@@ -81,9 +81,10 @@ properties:
     properties:
       name:
         description: >
-          A packaged arm (smmdesign.robot.load_robot): xarm7 (UFACTORY xArm7, the paper's),
-          panda (Franka Emika Panda) or iiwa7 (KUKA LBR iiwa), each with its URDF (capsule
-          collisions) and SRDF (self-collision pairs). robot.urdf, when set, overrides it.
+          A packaged arm (smmdesign.robot.load_robot; the default is the paper's), each with
+          its description (smmdesign.robot.registry): URDF (capsule collisions), SRDF
+          (self-collision pairs), default tool point, ready configuration and, for the
+          paper's arm, default tool models. robot.urdf, when set, overrides it.
         enum: [xarm7, panda, iiwa7]
         default: xarm7
       urdf:
@@ -97,10 +98,11 @@ properties:
       tool_offset:
         description: >-
           Tool point in the flange (link 7) frame [m], a 3-vector, or null for the arm's
-          default: its standard gripper's TCP (xarm7: xArm Gripper, (0, 0, 0.172); panda:
-          flange 0.107 + Franka Hand TCP 0.1034, (0, 0, 0.2104); iiwa7: flange 0.045 +
-          Robotiq 2F-85 TCP 0.174, (0, 0, 0.219)), (0, 0, 0) for a robot.urdf. The paper
-          does not give it; config/config.yaml sets the xArm Gripper's TCP explicitly.
+          default (its description's): its standard gripper's TCP (the paper's arm: its
+          gripper's, (0, 0, 0.172); panda: flange 0.107 + Franka Hand TCP 0.1034, (0, 0,
+          0.2104); iiwa7: flange 0.045 + Robotiq 2F-85 TCP 0.174, (0, 0, 0.219)), (0, 0, 0)
+          for a robot.urdf. The paper does not give it; config/config.yaml sets the paper's
+          gripper TCP explicitly.
         type: ["array", "null"]
         items: {type: number}
         minItems: 3
@@ -109,8 +111,10 @@ properties:
       tools:
         description: >
           Tools with collision geometry (smmdesign.robot.tool): pepper is on the arm that grasps
-          P (default: a model of the UFACTORY xArm Gripper, TCP 0.172 m), peduncle on the arm
-          that cuts at C (default: a simple cutter, TCP 0.172 m). Their capsules join the arm's
+          P (default: the arm's default gripper model, its description's; the paper's arm's
+          has TCP 0.172 m), peduncle on the arm that cuts at C (default: the arm's default
+          cutter, a simple one with TCP 0.172 m for the paper's arm; an arm without default
+          tool models refuses `default`). Their capsules join the arm's
           self-collision, ground and obstacle checks and the arm-arm check; a tool's TCP
           replaces tool_offset. null = no tools (the paper's point tool).
         type: ["object", "null"]
@@ -118,7 +122,7 @@ properties:
         default: {pepper: default, peduncle: default}
         properties:
           pepper:
-            description: Tool of the arm that grasps P; default = the xArm Gripper model.
+            description: Tool of the arm that grasps P; default = the arm's default gripper.
             $ref: "#/$defs/tool"
             default: default
           peduncle:
@@ -331,9 +335,9 @@ properties:
         default: 0.02
       method:
         description: >
-          Generate implementation of the self-motion manifolds: auto (the xArm7 closed form
-          where the robot's structure allows it, else continuation), closed_form, or
-          continuation (numerical tracer for any serial 7-revolute chain).
+          Generate implementation of the self-motion manifolds: auto (the closed form where
+          it applies, as the arm's description or else its structure says; else
+          continuation), closed_form, or continuation (numerical tracer for any serial 7-revolute chain).
         type: string
         enum: [auto, closed_form, continuation]
         default: auto
@@ -732,7 +736,7 @@ properties:
     properties:
       enabled:
         description: >
-          Run the fidelity study. It scores the paper's xArm7 dual-arm designs: turn it off for
+          Run the fidelity study. It scores the paper's dual-arm designs (of the paper's arm): turn it off for
           another arm or parameterization.
         type: boolean
         default: true
@@ -774,7 +778,7 @@ properties:
         description: >
           The literal reading every variant but `default` starts from (a partial config merged
           into the study's before the variant's override): peppers in the whole canopy volume,
-          h the semi-axis, B0 reaches P, the xArm Gripper tool, the paper's tilt noise. So a
+          h the semi-axis, B0 reaches P, the paper's arm's gripper tool, the paper's tilt noise. So a
           variant names all the choices it differs in from that reading, whatever the study's
           own defaults are.
         type: object

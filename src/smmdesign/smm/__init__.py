@@ -1,5 +1,5 @@
-"""Self-motion manifolds: Generate (xArm7 closed form or numerical continuation for any
-7-revolute chain), the Filter stage, SMM caches."""
+"""Self-motion manifolds: Generate (the closed form where it applies, else numerical continuation
+for any 7-revolute chain), the Filter stage, SMM caches."""
 
 from smmdesign.smm.cache import read_smm_cache, write_smm_cache
 from smmdesign.smm.continuation import ContinuationSettings

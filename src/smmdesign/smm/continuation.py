@@ -15,9 +15,9 @@
    ±2 max_gap_rad off it along the second null direction and traced as part of the component.
 4. Stopping rule: after at least `min_rounds` rounds, stop when `patience` consecutive rounds
    found no new component (at most `max_rounds`); stop after the first round if no start
-   converged at all (an unreachable pose: on 2000 random reachable xArm7 poses, at least 8 of
-   the 96 starts of the first round converged). Defaults: rounds of 96 starts, stop after the
-   first round (from the second on) without a new component. Measured recall on the xArm7
+   converged at all (an unreachable pose: on 2000 random reachable poses of the paper's arm,
+   ≥ 8 of the 96 starts of the first round converged). Defaults: rounds of 96 starts, stop after the
+   first round (from the second on) without a new component. Measured recall on the paper's arm
    against the closed form (random reachable poses, gripper tool): 6480 of 6480 components
    on 1000 poses (seed 99); 99.98 % of the components on 2000 poses (seed 2: 3 poses with one
    component missed, none extra). patience=2 gains little (2 misses) at +50 % time.

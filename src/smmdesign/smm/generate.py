@@ -112,7 +112,7 @@ class ContinuationGenerator:
 
 def wrap_low_of(joint_limits: np.ndarray) -> np.ndarray:
     """Representative interval [low, low + 2π) per joint: low = -π where [-π, π) lies within
-    the limits (joints with ≥ 2π ranges centred on 0, e.g. the xArm7's 4π joints), else the
+    the limits (joints with ≥ 2π ranges centred on 0, e.g. 4π joints), else the
     lower limit; then a sample is within a joint's limits iff some angle ≡ it mod 2π is."""
     lo, hi = joint_limits[:, 0], joint_limits[:, 1]
     return np.where((lo <= -np.pi) & (hi >= np.pi), -np.pi, lo)
