@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from smmdesign import study
-from smmdesign.design import write_design_json
+from smmdesign.design import DualArmMount, write_design_json
 from smmdesign.errors import ArtifactError
 from smmdesign.evaluate import (
     METRIC_COLUMNS,
@@ -91,7 +91,8 @@ def test_summary_and_table_match_hand_averages() -> None:
     assert s.sr_heldout_std == pytest.approx(np.std([r["success_rate"] for r in held], ddof=1))
     assert s.md_train == pytest.approx(train["md"]) and s.n_heldout == 3
     designs = {"E": {"x": 0.175, "y": 0.35, "z": 0.4, "pitch_deg": 0.0, "camber_deg": 0.0}}
-    text = paper_table(frame, designs)
+    text = paper_table(frame, designs, DualArmMount())
+    assert "ρ*: x, y, z [m], pitch and camber [deg]." in text  # the parameterization's units
     e_line = next(line for line in text.splitlines() if line.startswith("| E |"))
     assert "(0.175, 0.35, 0.4, 0, 0)" in e_line
     assert f"({train['md']:.4f}, {100 * train['success_rate']:.1f})" in e_line

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from smmdesign.design import DESIGN_FIELDS
+from smmdesign.design import Parameterization
 from smmdesign.io import atomic_path
 
 
@@ -54,28 +54,29 @@ def _rho_text(rho: Mapping[str, float], fields: Sequence[str]) -> str:
     return "(" + ", ".join(f"{float(rho[k]):g}" for k in fields) + ")"
 
 
-def _units_text(fields: Sequence[str]) -> str:
-    lengths = [f for f in fields if not f.endswith("_deg")]
-    angles = [f.removesuffix("_deg") for f in fields if f.endswith("_deg")]
+def _units_text(fields: Sequence[str], units: Sequence[str]) -> str:
+    lengths = [f for f, u in zip(fields, units, strict=True) if u != "deg"]
+    angles = [f.removesuffix("_deg") for f, u in zip(fields, units, strict=True) if u == "deg"]
     parts = [f"{', '.join(lengths)} [m]" if lengths else "",
              f"{' and '.join(angles)} [deg]" if angles else ""]
     return ", ".join(p for p in parts if p)
 
 
 def paper_table(metrics: pd.DataFrame, designs: Mapping[str, Mapping[str, float]],
-                fields: Sequence[str] = DESIGN_FIELDS) -> str:
+                parameterization: Parameterization) -> str:
     """Markdown in the layout of the paper's Table 1.
 
     Args:
         metrics: The metrics table (METRIC_COLUMNS).
         designs: method -> rho mapping {field: value}.
-        fields: The design fields in the parameterization's order (the paper's: x, y, z [m],
-            pitch_deg, camber_deg [deg]).
+        parameterization: The designs' parameterization: its field names (in order) head
+            the ρ* column and its units are stated below the table.
 
     Returns:
         A Markdown table: method, rho*, (MD, SR) on the training set, (MD*, SR*) averaged over
         the held-out sets (SR in percent), plus the held-out standard deviations.
     """
+    fields, units = parameterization.fields, parameterization.units
     summary = summarize(metrics)
     n_held = int(summary["n_heldout"].max()) if len(summary) else 0
     names = ", ".join(f.removesuffix("_deg") for f in fields)
@@ -101,7 +102,7 @@ def paper_table(metrics: pd.DataFrame, designs: Mapping[str, Mapping[str, float]
         "of configurations); SR: success rate [%] (both targets of a pair "
         f"reachable). Starred: mean over the {n_held} held-out task sets. Generalization gap: "
         "train − held-out mean. SR per arm: the success rate without the arm–arm check (each "
-        f"arm alone reaches its target, with its tool). ρ*: {_units_text(fields)}.",
+        f"arm alone reaches its target, with its tool). ρ*: {_units_text(fields, units)}.",
     ]
     return "\n".join(lines) + "\n"
 

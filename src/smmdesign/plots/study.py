@@ -9,7 +9,6 @@ import numpy as np
 import pandas as pd
 import seaborn as sns
 
-from smmdesign.design import DESIGN_FIELDS
 from smmdesign.plots.style import palette, save
 
 PAPER_EVALUATIONS = 300  # 30 particles x 10 iterations
@@ -84,13 +83,13 @@ def _sr_step(sr: pd.Series) -> float:
     return float(np.min(np.diff(values))) if values.size > 1 else 0.05
 
 
-SLICES = (("x", "z"), ("y", "z"), ("pitch_deg", "camber_deg"))
+SLICES = (("x", "z"), ("y", "z"), ("pitch_deg", "camber_deg"))  # of the paper's fields
 
 
 def plot_landscape_slices(rho: np.ndarray, values: np.ndarray, best: np.ndarray,
                           methods: Mapping[str, np.ndarray], label: str,
-                          path: str | Path, slices: Sequence[tuple[str, str]] | None = None,
-                          fields: Sequence[str] = DESIGN_FIELDS) -> None:
+                          path: str | Path, *, fields: Sequence[str],
+                          slices: Sequence[tuple[str, str]] | None = None) -> None:
     """Heat maps of `values` on 2-D slices of the swept grid through the best design.
 
     Args:
@@ -100,13 +99,13 @@ def plot_landscape_slices(rho: np.ndarray, values: np.ndarray, best: np.ndarray,
         methods: method -> design (5,), marked where it lies near the slice plane.
         label: Colour-bar label.
         path: Output PNG.
-        slices: Pairs of design fields, one panel each; None = SLICES for the paper's fields,
-            else consecutive pairs of `fields`.
-        fields: The design fields (columns of rho).
+        fields: The design fields (columns of rho): the parameterization's.
+        slices: Pairs of design fields, one panel each; None = SLICES where `fields` has
+            all of theirs (the paper's parameterization), else consecutive pairs of `fields`.
     """
     fields = list(fields)
     if slices is None:
-        slices = SLICES if tuple(fields) == DESIGN_FIELDS else [
+        slices = SLICES if {f for pair in SLICES for f in pair} <= set(fields) else [
             (fields[j], fields[j + 1]) for j in range(0, len(fields) - 1, 2)]
     import matplotlib.pyplot as plt
 

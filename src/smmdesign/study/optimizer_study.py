@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from smmdesign.design import DESIGN_FIELDS, read_design_json
+from smmdesign.design import read_design_json
 from smmdesign.environment import Environment
 from smmdesign.io import atomic_path
 from smmdesign.metric.task_metric import MetricSettings, SmmSettings, evaluate_design
@@ -24,7 +24,6 @@ from smmdesign.study.rule_log import log
 RUN_HEAD = ("metric", "budget", "seed", "evaluations", "seconds", "objective")
 RUN_TAIL = ("train_success_rate", "train_md", "heldout_success_rate", "heldout_md",
             "heldout_success_rate_sd")
-RUN_COLUMNS = (*RUN_HEAD, *DESIGN_FIELDS, *RUN_TAIL)  # with the paper's design fields
 
 
 def runs(robot: RobotSettings, environment: Environment, smm: SmmSettings,
@@ -39,7 +38,7 @@ def runs(robot: RobotSettings, environment: Environment, smm: SmmSettings,
     sets = {"train": read_targets(train), **{str(p): read_targets(p) for p in heldout}}
     scores: dict[tuple[float, ...], dict[str, tuple[float, float]]] = {}
     rows = []
-    fields: tuple[str, ...] = DESIGN_FIELDS
+    fields: tuple[str, ...] = ()  # the designs' parameterization's, from their files
     for path in designs:
         d = read_design_json(path)
         fields = d["parameterization"].fields

@@ -6,7 +6,7 @@ import json
 from collections.abc import Sequence
 from pathlib import Path
 
-from smmdesign.design import read_design_json
+from smmdesign.design import DualArmMount, Parameterization, read_design_json
 from smmdesign.evaluate import metrics_frame, paper_table, write_metrics_csv, write_table
 from smmdesign.study.common import PathLike
 from smmdesign.study.rule_log import log
@@ -17,10 +17,11 @@ def metrics(designs: Sequence[PathLike], summaries: Sequence[PathLike], csv: Pat
     """One row per (method, task set) -> `csv`; Table 1 of the paper's layout -> `table`."""
     frame = metrics_frame(json.loads(Path(p).read_text()) for p in summaries)
     write_metrics_csv(frame, csv)
-    rhos, fields = {}, None
+    rhos: dict[str, dict[str, float]] = {}
+    param: Parameterization = DualArmMount()  # the header's fields when there is no design
     for path in designs:
         d = read_design_json(path)
         rhos[d["method"]] = d["rho_dict"]
-        fields = d["parameterization"].fields
-    write_table(table, paper_table(frame, rhos, *([fields] if fields else [])))
+        param = d["parameterization"]
+    write_table(table, paper_table(frame, rhos, param))
     log.info("metrics: %d rows -> %s, %s", len(frame), csv, table)
