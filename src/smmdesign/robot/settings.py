@@ -73,9 +73,11 @@ class RobotSettings:
         name = section.get("name", cls.name)
         urdf = section.get("urdf")
         raw_tools = section.get("tools")
+        if urdf is None and name not in ROBOT_NAMES:
+            cls(name=name)  # raises the error naming robot.name
         arm = f"robot.urdf = {urdf!r}" if urdf is not None else f"robot.name = {name!r}"
         defaults = None
-        if raw_tools is not None and (urdf is not None or name in ROBOT_NAMES):
+        if raw_tools is not None:
             defaults = _description(urdf if urdf is not None else name).tools
         tools = ToolSettings.from_config(raw_tools, defaults, arm)
         offset = section.get("tool_offset")

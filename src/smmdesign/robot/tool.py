@@ -3,15 +3,15 @@ links of their own arm each tool capsule may touch.
 
 An arm's default tool models are its description's (robot.description: `tools`); only the
 xArm7 has them (robot.registry). Its default gripper (on the arm that grasps P) is modelled on
-the UFACTORY xArm Gripper. Its
-TCP, 172 mm along the flange z axis, is the xArm Gripper's published TCP offset (UFACTORY xArm
-Gripper user manual / xArm Studio's gripper TCP preset) and our `robot.tool_offset` default; its
-stroke, 0 to 86 mm, is from the same datasheet. The body and finger sizes below are ESTIMATES
-from the product drawings (not verified against a published dimension table): a body of about
-80 mm diameter from the flange to 105 mm, two fingers about 25 mm thick ending at 165 mm, held
-half open (finger axes 30 mm off the tool axis). The default cutter (on the arm that reaches C)
-is not a product: a hand-sized body (70 mm diameter) with a 20 mm blade capsule ending at the
-same TCP, so that the tasks' C frames keep their meaning.
+the UFACTORY xArm Gripper. Its TCP, 172 mm along the flange z axis, is the xArm Gripper's
+published TCP offset (UFACTORY xArm Gripper user manual / xArm Studio's gripper TCP preset)
+and our `robot.tool_offset` default; its stroke, 0 to 86 mm, is from the same datasheet. The
+body and finger sizes below are ESTIMATES from the product drawings (not verified against a
+published dimension table): a body of about 80 mm diameter from the flange to 105 mm, two
+fingers about 25 mm thick ending at 165 mm, held half open (finger axes 30 mm off the tool
+axis). The default cutter (on the arm that reaches C) is not a product: a hand-sized body
+(70 mm diameter) with a 20 mm blade capsule ending at the same TCP, so that the tasks' C frames
+keep their meaning.
 """
 
 from __future__ import annotations
