@@ -11,7 +11,7 @@ from smmdesign.metric import (
     max_manipulability,
 )
 from smmdesign.robot import (
-    ToolSettings,
+    ROBOTS,
     attach_tool,
     load_xarm7,
     simple_cutter,
@@ -164,13 +164,14 @@ def test_evaluate_arm_arm_switch():
     paper = StudyModel(arm, env, coarse, MetricSettings(arm_arm=False)).evaluate(RHO, tasks)
     assert not paper.arm_arm and np.isnan(paper.compatible_fraction).all()
     assert np.array_equal(paper.pair_feasible, paper.reachable.all(1))
-    on = StudyModel(RobotSettings(tool_offset=arm.tool_offset, tools=ToolSettings()), env,
+    on = StudyModel(RobotSettings(tool_offset=arm.tool_offset,
+                                  tools=ROBOTS["xarm7"].default_tools()), env,
                     coarse, MetricSettings()).evaluate(RHO, tasks)
     assert paper.reachable.all(1).any()  # some pair succeeds in the paper model
     assert on.arm_arm and on.paper_success_rate >= on.success_rate
     assert np.all(on.pair_feasible <= on.reachable.all(1))
     # Every reported best_q of a successful pair is collision-free in PyBullet.
-    arms = tuple(attach_tool(robot, tool) for tool in ToolSettings().per_arm(0))
+    arms = tuple(attach_tool(robot, tool) for tool in ROBOTS["xarm7"].default_tools().per_arm(0))
     with PyBulletArmPair(arms, on.base_in_world) as ref:
         for i in np.flatnonzero(on.pair_feasible):
             assert ref.clearance(*on.best_q[i], distance=0.5) > 0

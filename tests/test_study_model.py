@@ -15,11 +15,13 @@ from smmdesign.environment import Environment, Ridge
 from smmdesign.errors import ConfigError
 from smmdesign.metric import MetricSettings
 from smmdesign.optimize.objective import DesignObjective
+from smmdesign.robot import ROBOTS
 from smmdesign.robot.settings import RobotSettings
-from smmdesign.robot.tool import ToolSettings
 from smmdesign.smm import SmmSettings
 from smmdesign.study_model import MODEL_SECTIONS, StudyModel
 from smmdesign.task import generate_taskset
+
+XARM_TOOLS = ROBOTS["xarm7"].default_tools()
 
 REFERENCE = Path(__file__).parent / "data" / "study_model_reference.json"
 DESIGNS = [[0.3, 0.2, 0.5, 90.0, 25.0], [0.25, 0.15, 0.45, 60.0, 10.0],
@@ -128,11 +130,11 @@ def test_parts_of_the_wrong_type_are_refused():
 
 
 def test_the_model_is_frozen_and_its_caches_are_not_part_of_equality():
-    model = StudyModel(RobotSettings(tool_offset=(0.0, 0.0, 0.172), tools=ToolSettings()),
+    model = StudyModel(RobotSettings(tool_offset=(0.0, 0.0, 0.172), tools=XARM_TOOLS),
                        smm=COARSE)
     with pytest.raises(dataclasses.FrozenInstanceError):
         model.smm = SmmSettings()  # type: ignore[misc]
-    fresh = StudyModel(RobotSettings(tool_offset=(0.0, 0.0, 0.172), tools=ToolSettings()),
+    fresh = StudyModel(RobotSettings(tool_offset=(0.0, 0.0, 0.172), tools=XARM_TOOLS),
                        smm=COARSE)
     before = hash(model)
     robot = model.robot_model

@@ -12,7 +12,7 @@ import numpy as np
 
 from smmdesign.environment import Ridge
 from smmdesign.metric import MetricSettings
-from smmdesign.robot import ToolSettings
+from smmdesign.robot import ROBOTS
 from smmdesign.robot.settings import RobotSettings
 from smmdesign.smm import SmmSettings
 from smmdesign.study_model import StudyModel
@@ -27,8 +27,8 @@ def main() -> None:
     settings = SmmSettings(2.0, 0.1)
     StudyModel(RobotSettings(name="panda"), smm=settings,
                metric=MetricSettings(arm_arm=False)).evaluate(rho, tasks)
-    StudyModel(RobotSettings(tool_offset=(0.0, 0.0, 0.0), tools=ToolSettings()), smm=settings,
-               metric=MetricSettings(arm_arm=True)).evaluate(rho, tasks)
+    xarm = RobotSettings(tool_offset=(0.0, 0.0, 0.0), tools=ROBOTS["xarm7"].default_tools())
+    StudyModel(xarm, smm=settings, metric=MetricSettings(arm_arm=True)).evaluate(rho, tasks)
 
 
 if __name__ == "__main__":

@@ -21,7 +21,7 @@ import pybullet as pb
 from smmdesign.environment import Environment, HalfSpace
 from smmdesign.environment.transforms import quaternion_xyzw
 from smmdesign.metric import MetricSettings
-from smmdesign.robot import Robot, ToolSettings, load_robot, load_xarm7
+from smmdesign.robot import ROBOTS, Robot, load_robot, load_xarm7
 from smmdesign.robot.reference import PyBulletArm
 from smmdesign.robot.settings import RobotSettings
 from smmdesign.smm import SMM, SmmSettings, compute_smm_batch
@@ -177,7 +177,7 @@ def run(quick: bool = False) -> dict[str, Any]:
     out["design_eval_samples"] = int(sum(len(s) for s in ev.smm))
     # The same evaluation with the default tools and the arm-arm check (metric.arm_arm: true).
     paired = StudyModel(robot=RobotSettings(name="xarm7", tool_offset=xarm.tool_offset,
-                                            tools=ToolSettings()),
+                                            tools=ROBOTS["xarm7"].default_tools()),
                         environment=env, smm=model.smm, metric=MetricSettings(arm_arm=True))
     paired.evaluate(PAPER_MD_DESIGN, tasks)
     t_pair, ev_pair = _median_time(lambda: paired.evaluate(PAPER_MD_DESIGN, tasks),

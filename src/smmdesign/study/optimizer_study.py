@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from smmdesign.design import DESIGN_FIELDS, read_design_json
+from smmdesign.design import read_design_json
 from smmdesign.io import atomic_path
 from smmdesign.optimize.cache import cache_records
 from smmdesign.optimize.landscape import read_landscape
@@ -22,7 +22,6 @@ from smmdesign.study_model import StudyModel
 RUN_HEAD = ("metric", "budget", "seed", "evaluations", "seconds", "objective")
 RUN_TAIL = ("train_success_rate", "train_md", "heldout_success_rate", "heldout_md",
             "heldout_success_rate_sd")
-RUN_COLUMNS = (*RUN_HEAD, *DESIGN_FIELDS, *RUN_TAIL)  # with the paper's design fields
 
 
 def runs(model: StudyModel, designs: Sequence[PathLike], train: PathLike,
@@ -35,7 +34,7 @@ def runs(model: StudyModel, designs: Sequence[PathLike], train: PathLike,
     sets = {"train": read_tasks(train), **{str(p): read_tasks(p) for p in heldout}}
     scores: dict[tuple[float, ...], dict[str, tuple[float, float]]] = {}
     rows = []
-    fields: tuple[str, ...] = DESIGN_FIELDS
+    fields: tuple[str, ...] = ()  # the designs' parameterization's, from their files
     for path in designs:
         d = read_design_json(path)
         fields = d["parameterization"].fields
