@@ -39,8 +39,8 @@ def robot_tool() -> Robot:
 def filter_verdicts() -> Callable[..., tuple[np.ndarray, ...]]:
     """The compiled Filter on configurations q (n, 7) of a robot, every sample its own target:
     (err, within, self clearance, half-space clearance, mu)."""
-    from smmdesign.smm.filter import MOVING_LINKS, capsule_pairs
-    from smmdesign.smm.filter_kernel import filter_kernel
+    from smmdesign.smm.filter.clearance import MOVING_LINKS, capsule_pairs
+    from smmdesign.smm.filter.filter_kernel import filter_kernel
 
     def run(robot: Robot, q: np.ndarray, halfspaces: tuple = ()) -> tuple[np.ndarray, ...]:
         caps = robot.capsules

@@ -20,9 +20,9 @@ from smmdesign.robot import (
 )
 from smmdesign.robot.reference import PyBulletArmPair
 from smmdesign.smm import compute_smm_batch
-from smmdesign.smm.arm_arm import capsules_in_world, pair_compatibility
-from smmdesign.smm.arm_arm_kernel import pair_kernel
-from smmdesign.smm.geometry import segment_distance
+from smmdesign.smm.pairing.arm_arm import capsules_in_world, pair_compatibility
+from smmdesign.smm.pairing.arm_arm_kernel import pair_kernel
+from smmdesign.smm.segment_distance import segment_distance
 from smmdesign.task import generate_taskset
 
 TIE = 1e-6  # pairs whose PyBullet distance is this close to contact may get either verdict

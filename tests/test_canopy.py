@@ -8,7 +8,7 @@ from smmdesign.environment import Ridge, from_config
 from smmdesign.environment.canopy import CanopyObstacle
 from smmdesign.errors import ConfigError
 from smmdesign.robot import load_xarm7
-from smmdesign.smm.filter import capsules_in_base, obstacle_clearance
+from smmdesign.smm.filter.clearance import capsules_in_base, obstacle_clearance
 
 
 def test_canopy_obstacle_checks_only_its_links_exactly():

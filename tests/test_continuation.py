@@ -9,17 +9,17 @@ from scipy.spatial import cKDTree
 from smmdesign.environment import Environment, Ridge
 from smmdesign.errors import ConfigError, RobotModelError
 from smmdesign.metric import SmmSettings, evaluate_design, manipulability_density
-from smmdesign.smm import compute_smm, compute_smm_batch
-from smmdesign.smm.chain_kernel import fk_jacobian
-from smmdesign.smm.continuation import ContinuationSettings, trace_smm
-from smmdesign.smm.continuation_kernel import S_BRANCH_POINTS, S_OPEN
+from smmdesign.smm import Backend, compute_smm, compute_smm_batch, select_backend
+from smmdesign.smm.angles import angle_diff
+from smmdesign.smm.continuation.chain_kernel import fk_jacobian
+from smmdesign.smm.continuation.curve_kernel import S_BRANCH_POINTS, S_OPEN
+from smmdesign.smm.continuation.tracer import ContinuationSettings, trace_smm
 from smmdesign.smm.generate import (
     ClosedFormGenerator,
     ContinuationGenerator,
     closed_form_applies,
     make_generator,
 )
-from smmdesign.smm.ik import angle_diff
 from smmdesign.task import generate_taskset
 
 TWO_PI = 2 * np.pi
@@ -63,9 +63,10 @@ class _Generated:
     def __init__(self, arm, poses: np.ndarray, method: str) -> None:
         flange = poses.copy()
         flange[:, :3, 3] -= poses[:, :3, :3] @ arm.tool_offset
-        self.samples = make_generator(arm, method).generate(flange, MAX_GAP, "numba")
+        self.samples = make_generator(arm, method).generate(flange, MAX_GAP,
+                                                            select_backend("numba"))
 
-    def generate(self, flange_in_base: np.ndarray, max_gap_rad: float, backend: str):
+    def generate(self, flange_in_base: np.ndarray, max_gap_rad: float, backend: Backend):
         return self.samples
 
 

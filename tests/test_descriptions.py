@@ -26,8 +26,8 @@ from smmdesign.robot.pybullet_meshes import (
     resolve_pybullet_data,
 )
 from smmdesign.robot.srdf import enabled_link_pairs, read_disabled_pairs
-from smmdesign.smm.filter import SELF_COLLISION_PAIRS
-from smmdesign.smm.geometry import segment_distance
+from smmdesign.smm.filter.clearance import SELF_COLLISION_PAIRS
+from smmdesign.smm.segment_distance import segment_distance
 
 DATA = Path(pybullet_data.getDataPath())
 ROBOT_DIR = Path(str(resources.files("smmdesign.robot")))

@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 import smmdesign
+from smmdesign.artifacts import SCHEMA_VERSION
 from smmdesign.design import SearchSpace
 from smmdesign.errors import ArtifactError, ConfigError
-from smmdesign.io import SCHEMA_VERSION
 from smmdesign.optimize.cache import DesignCache, cache_path, meta_hash
 
 META = {"metric": "md", "taskset_hash": "abc123", "robot_hash": "feed", "step_deg": 0.5}

@@ -9,6 +9,7 @@ import pandas as pd
 import pytest
 
 from smmdesign import study
+from smmdesign.artifacts import write_json
 from smmdesign.design import write_design_json
 from smmdesign.errors import ArtifactError
 from smmdesign.evaluate import (
@@ -20,7 +21,6 @@ from smmdesign.evaluate import (
     summarize,
     write_metrics_csv,
 )
-from smmdesign.io import write_json
 
 TASKSETS = ["train", "heldout_00", "heldout_01", "heldout_02"]
 

@@ -5,12 +5,12 @@ import pytest
 
 from smmdesign.environment import Box, HalfSpace
 from smmdesign.robot.reference import PyBulletArm
-from smmdesign.smm.filter import (
+from smmdesign.smm.filter.clearance import (
     MOVING_LINKS,
     obstacle_clearance,
     self_collision_clearance,
 )
-from smmdesign.smm.geometry import segment_distance
+from smmdesign.smm.segment_distance import segment_distance
 
 N = 2000
 TIE = 1e-6  # clearances this close to contact may get either verdict

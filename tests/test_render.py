@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 
 from smmdesign import study
+from smmdesign.artifacts import write_json
 from smmdesign.config import default_config
 from smmdesign.design import base_poses, write_design_json
 from smmdesign.errors import ConfigError
-from smmdesign.io import write_json
 from smmdesign.render import RidgeGeometry, Scene, SceneObstacle, render_scene, ridge_mesh
 from smmdesign.render.scene import RIDGE_RGBA
 from smmdesign.study.settings import StudySettings

@@ -14,7 +14,7 @@ from smmdesign.robot.reference import PyBulletArm
 from smmdesign.robot.registry import non_adjacent_pairs
 from smmdesign.robot.settings import RobotSettings
 from smmdesign.smm import compute_smm_batch
-from smmdesign.smm.filter import XARM7_SELF_COLLISION_PAIRS, self_collision_clearance
+from smmdesign.smm.filter.clearance import XARM7_SELF_COLLISION_PAIRS, self_collision_clearance
 from smmdesign.smm.generate import make_generator
 
 N_KIN = 300  # configurations for FK and Jacobian

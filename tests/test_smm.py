@@ -7,7 +7,8 @@ import pytest
 
 from smmdesign.errors import SmmDesignError
 from smmdesign.smm import compute_smm, compute_smm_batch
-from smmdesign.smm.ik import ArmGeometry, angle_diff, ik_fixed_q7
+from smmdesign.smm.angles import angle_diff
+from smmdesign.smm.closed_form.ik import ArmGeometry, ik_fixed_q7
 
 MAX_GAP = 0.02
 
@@ -181,15 +182,17 @@ def test_no_targets_give_an_empty_manifold(robot):
 
 def test_compiled_sweep_gives_the_breadth_first_samples(robot_tool):
     """The one-kernel depth-first sweep splits exactly the intervals the reference splits."""
-    from smmdesign.smm.refine import sample_sweep
+    from smmdesign.smm.backend import select_backend
+    from smmdesign.smm.closed_form.sweep import breadth_first_sweep
 
     rng = np.random.default_rng(5)
     flange = robot_tool.link_poses(robot_tool.random_configurations(30, rng))[:, 7].copy()
     flange[::6, 0, 3] += 0.8  # some unreachable targets
     geom = ArmGeometry.from_robot(robot_tool)
     for step, gap in ((0.5, 0.02), (3.0, 0.1)):
-        fast = sample_sweep(geom, flange, step, gap, "numba")
-        ref = sample_sweep(geom, flange, step, gap, "numba", breadth_first=True)
+        compiled = select_backend("numba")
+        fast = compiled.sweep(geom, flange, step, gap)
+        ref = breadth_first_sweep(geom, flange, step, gap, compiled.ik_margin)
         assert len(fast[0]) == len(ref[0]) > 30 * 360 / step
         for a, b in zip(fast, ref, strict=True):
             assert np.array_equal(a, b)

@@ -82,7 +82,7 @@ def test_refuses_incomplete_and_foreign_files(cache_file, tmp_path):
 def test_atomic_writes_leave_no_temp_files_and_normal_permissions(tmp_path):
     import os
 
-    from smmdesign.io import atomic_path, write_json
+    from smmdesign.artifacts import atomic_path, write_json
 
     write_json(tmp_path / "a.json", {"x": 1})
     umask = os.umask(0)

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 import smmdesign
+from smmdesign.artifacts import SCHEMA_VERSION
 from smmdesign.environment import Ridge
 from smmdesign.errors import ArtifactError, ConfigError
-from smmdesign.io import SCHEMA_VERSION
 from smmdesign.task import (
     TaskSet,
     generate_taskset,

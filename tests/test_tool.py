@@ -7,7 +7,7 @@ from smmdesign.environment import Box, HalfSpace
 from smmdesign.errors import ConfigError
 from smmdesign.robot import Tool, ToolSettings, attach_tool, load_xarm7, simple_cutter, xarm_gripper
 from smmdesign.robot.reference import PyBulletArm
-from smmdesign.smm.filter import (
+from smmdesign.smm.filter.clearance import (
     MOVING_LINKS,
     obstacle_clearance,
     self_collision_clearance,

@@ -16,7 +16,7 @@ import pytest
 
 from smmdesign.errors import RobotModelError
 from smmdesign.robot import default_urdf, load_xarm7, mesh_dir
-from smmdesign.smm.geometry import segment_distance
+from smmdesign.smm.segment_distance import segment_distance
 
 LINKS = ["link_base"] + [f"link{i}" for i in range(1, 8)]
 MESH_DIR = mesh_dir("xarm7")  # the official meshes, shipped inside the package

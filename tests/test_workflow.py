@@ -301,7 +301,9 @@ def test_code_fingerprints_follow_the_imports(tmp_path: Path) -> None:
     scoring = {"optimize", "expert", "smm", "fidelity_job", "fidelity", "pso_run", "runs",
                "anytime", "pareto", "landscape_shard", "landscape", "landscape_figure"}
     pictures = {"render", "designs_panel", "smm_figure", "viewer"}
-    for module, changed in (("smm/filter.py", scoring), ("smm/sweep_kernel.py", scoring),
+    for module, changed in (("smm/filter/clearance.py", scoring),
+                            ("smm/closed_form/sweep_kernel.py", scoring),
+                            ("smm/angles.py", scoring), ("smm/backend.py", scoring),
                             ("metric/criteria.py", scoring),
                             ("task/generator.py", {"tasks", "expected_tasks", "fidelity_job",
                                                    "fidelity"}),

@@ -24,10 +24,10 @@ from smmdesign.metric import MetricSettings, SmmSettings, evaluate_design
 from smmdesign.robot import Robot, ToolSettings, load_robot, load_xarm7
 from smmdesign.robot.reference import PyBulletArm
 from smmdesign.smm import SMM, compute_smm_batch
-from smmdesign.smm.continuation import trace_smm
-from smmdesign.smm.filter import MOVING_LINKS
-from smmdesign.smm.ik import ArmGeometry
-from smmdesign.smm.kernels import ik_kernel
+from smmdesign.smm.closed_form.ik import ArmGeometry
+from smmdesign.smm.closed_form.ik_kernel import ik_kernel
+from smmdesign.smm.continuation.tracer import trace_smm
+from smmdesign.smm.filter.clearance import MOVING_LINKS
 from smmdesign.task import generate_taskset
 
 PAPER_MD_DESIGN = np.array([0.3, 0.2, 0.5, 90.0, 25.0])

@@ -59,7 +59,7 @@ def _evaluate(args: argparse.Namespace) -> int:
 
 
 def _inspect(args: argparse.Namespace) -> int:
-    from smmdesign.inspect import summarize
+    from smmdesign.inspection import summarize
 
     print(summarize(Path(args.file)))
     return 0

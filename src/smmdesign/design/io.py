@@ -16,10 +16,10 @@ from typing import Any
 import numpy as np
 
 import smmdesign
+from smmdesign.artifacts import SCHEMA_VERSION, write_json
 from smmdesign.design.parameterization import DualArmMount, Parameterization
 from smmdesign.design.settings import make_parameterization
 from smmdesign.errors import ArtifactError, ConfigError
-from smmdesign.io import SCHEMA_VERSION, write_json
 
 REQUIRED_KEYS: tuple[str, ...] = ("method", "rho", "objective", "evaluations", "seconds")
 

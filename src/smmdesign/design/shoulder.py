@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from smmdesign.design.parameterization import DualArmMount, Parameterization
-from smmdesign.smm.geometry import segment_distance
+from smmdesign.smm.segment_distance import segment_distance
 
 if TYPE_CHECKING:
     from smmdesign.robot import Robot

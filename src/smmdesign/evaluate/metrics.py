@@ -10,8 +10,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from smmdesign.artifacts import atomic_path
 from smmdesign.errors import ArtifactError
-from smmdesign.io import atomic_path
 
 METRIC_COLUMNS: tuple[str, ...] = ("method", "taskset", "split", "success_rate", "md", "m",
                                    "n_targets")

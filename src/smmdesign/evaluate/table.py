@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from smmdesign.artifacts import atomic_path
 from smmdesign.design import DESIGN_FIELDS
-from smmdesign.io import atomic_path
 
 
 def summarize(metrics: pd.DataFrame) -> pd.DataFrame:

@@ -21,7 +21,7 @@ def _parts(config_json: str) -> tuple[Any, Any, Any, Any, Any, Any]:
     from smmdesign.environment import Environment
     from smmdesign.metric import MetricSettings, SmmSettings
     from smmdesign.robot.settings import RobotSettings
-    from smmdesign.smm.ik import ArmGeometry
+    from smmdesign.smm.closed_form.ik import ArmGeometry
     from smmdesign.task import TaskSettings
 
     config = json.loads(config_json)

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from smmdesign.smm.sweep import SMM
+from smmdesign.smm.compute import SMM
 
 
 @njit(cache=True)

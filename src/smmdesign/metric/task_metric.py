@@ -31,11 +31,11 @@ from smmdesign.metric.criteria import (
 from smmdesign.metric.pairing import MetricSettings
 from smmdesign.robot.model import Robot
 from smmdesign.robot.tool import ToolSettings, attach_tool
-from smmdesign.smm.continuation import ContinuationSettings
+from smmdesign.smm.closed_form.ik import ArmGeometry
+from smmdesign.smm.compute import SMM, compute_smm_batch
+from smmdesign.smm.continuation.tracer import ContinuationSettings
 from smmdesign.smm.generate import METHODS as GENERATE_METHODS
 from smmdesign.smm.generate import make_generator
-from smmdesign.smm.ik import ArmGeometry
-from smmdesign.smm.sweep import SMM, compute_smm_batch
 
 METRICS = ("MD", "M")
 
@@ -198,7 +198,7 @@ def evaluate_design(robot: Robot, rho: np.ndarray, P: np.ndarray, C: np.ndarray,
     paper_rate = float(success.mean()) if n else 0.0
     fraction = np.full(n, np.nan)
     if arm_arm:
-        from smmdesign.smm.arm_arm import pair_compatibility
+        from smmdesign.smm.pairing.arm_arm import pair_compatibility
 
         pc = pair_compatibility((robots[0], robots[1]), bases, (smms[0], smms[1]), md, m)
         success, fraction, pair_md, pair_m, best = (

@@ -36,9 +36,9 @@ import numpy as np
 import pandas as pd
 
 import smmdesign
+from smmdesign.artifacts import SCHEMA_VERSION, atomic_path
 from smmdesign.design.space import SearchSpace
 from smmdesign.errors import ArtifactError, ConfigError
-from smmdesign.io import SCHEMA_VERSION, atomic_path
 
 _FIXED = ("index", "rho", "objective", "seconds")
 

@@ -28,9 +28,9 @@ import h5py
 import numpy as np
 
 import smmdesign
+from smmdesign.artifacts import SCHEMA_VERSION, atomic_path
 from smmdesign.design.space import DIVIDE_RTOL, SearchSpace
 from smmdesign.errors import ArtifactError, ConfigError
-from smmdesign.io import SCHEMA_VERSION, atomic_path
 
 COLUMNS = ("md", "m", "sr_md", "success_rate")
 

@@ -13,8 +13,8 @@ import seaborn as sns  # noqa: E402
 from matplotlib.axes import Axes  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
+from smmdesign.artifacts import atomic_path  # noqa: E402
 from smmdesign.evaluate.metrics import METHOD_ORDER  # noqa: E402
-from smmdesign.io import atomic_path  # noqa: E402
 
 METHOD_COLORS: dict[str, str] = {"MD": "#1b9e77", "M": "#7570b3", "E": "#d95f02", "B": "#e7298a",
                                  "B-t": "#f4a6c8", "SR-MD": "#66a61e", "MD-E": "#1f78b4",

@@ -13,8 +13,8 @@ from typing import Any
 
 import numpy as np
 
+from smmdesign.artifacts import atomic_path
 from smmdesign.errors import ConfigError
-from smmdesign.io import atomic_path
 
 # The xArm7's circular joints (1, 3, 5, 7: 4π ranges), for caches written before the cache
 # recorded the robot's own (attribute `circular_joints`, Robot.circular).

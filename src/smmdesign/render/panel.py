@@ -7,8 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
+from smmdesign.artifacts import atomic_path
 from smmdesign.errors import ConfigError
-from smmdesign.io import atomic_path
 
 
 def rho_label(rho: Mapping[str, float]) -> str:

@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 import pybullet as pb
 
+from smmdesign.artifacts import atomic_path
 from smmdesign.errors import ConfigError
-from smmdesign.io import atomic_path
 from smmdesign.render.camera import Camera, three_quarter_camera, top_camera
 from smmdesign.render.scene import Scene, SceneBodies, build_scene
 from smmdesign.robot import default_urdf

@@ -14,8 +14,8 @@ from typing import Any
 
 import numpy as np
 
+from smmdesign.artifacts import atomic_path
 from smmdesign.errors import ConfigError
-from smmdesign.io import atomic_path
 from smmdesign.render.manifold import arm_groups, arm_manifold, pick_cache_pair
 from smmdesign.render.markers import tool_parts
 from smmdesign.render.meshes import Mesh, box_mesh, link_meshes

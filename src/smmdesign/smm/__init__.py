@@ -1,11 +1,14 @@
-"""Self-motion manifolds: Generate (xArm7 closed form or numerical continuation for any
-7-revolute chain), the Filter stage, SMM caches."""
+"""Self-motion manifolds: Generate (the xArm7 closed form, closed_form/, or numerical
+continuation for any 7-revolute chain, continuation/), the Filter stage (filter/), arm–arm
+pairing (pairing/), SMM caches; shared here: the Generator interface (generate.py), the SMM and
+its computation (compute.py), the backend (backend.py), angles and segment distances."""
 
+from smmdesign.smm.backend import BACKENDS, Backend, default_backend, select_backend
 from smmdesign.smm.cache import read_smm_cache, write_smm_cache
-from smmdesign.smm.continuation import ContinuationSettings
+from smmdesign.smm.compute import SMM, compute_smm, compute_smm_batch
+from smmdesign.smm.continuation.tracer import ContinuationSettings
 from smmdesign.smm.generate import METHODS, Generator, LinkedSamples, make_generator
-from smmdesign.smm.sweep import SMM, compute_smm, compute_smm_batch, default_backend
 
-__all__ = ["METHODS", "SMM", "ContinuationSettings", "Generator", "LinkedSamples",
-           "compute_smm", "compute_smm_batch", "default_backend", "make_generator",
-           "read_smm_cache", "write_smm_cache"]
+__all__ = ["BACKENDS", "METHODS", "SMM", "Backend", "ContinuationSettings", "Generator",
+           "LinkedSamples", "compute_smm", "compute_smm_batch", "default_backend",
+           "make_generator", "read_smm_cache", "select_backend", "write_smm_cache"]

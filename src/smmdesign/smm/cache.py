@@ -23,8 +23,8 @@ import h5py
 import numpy as np
 
 import smmdesign
+from smmdesign.artifacts import SCHEMA_VERSION, atomic_path
 from smmdesign.errors import ArtifactError
-from smmdesign.io import SCHEMA_VERSION, atomic_path
 
 KIND = "smm_cache"
 _SAMPLE_FIELDS = ("q", "target", "branch", "component", "stage", "within_limits",

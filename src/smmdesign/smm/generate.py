@@ -2,12 +2,13 @@
 
 Every implementation returns the same structure (LinkedSamples: configurations with target,
 branch (curve) and component labels and joint-space arc weights) so that one Filter and one
-Criterion apply to all (sweep.compute_smm_batch). Two implementations:
+Criterion apply to all (compute.compute_smm_batch). Two implementations:
 
-- ClosedFormGenerator: the xArm7's closed form swept over q7 (refine.py, sweep_kernel.py) and
-  linked into curves (link_kernel.py); needs the xArm7 structure (ik.ArmGeometry.from_robot).
+- ClosedFormGenerator: the xArm7's closed form swept over q7 (closed_form/sweep.py,
+  sweep_kernel.py) and linked into curves (closed_form/link_kernel.py); needs the xArm7
+  structure (closed_form.ik.ArmGeometry.from_robot).
 - ContinuationGenerator: numerical continuation for any serial 7-revolute chain
-  (continuation.py).
+  (continuation/tracer.py).
 
 make_generator picks one by method "auto" (the closed form where the structure allows it),
 "closed_form" or "continuation".
@@ -22,9 +23,10 @@ import numpy as np
 
 from smmdesign.errors import ConfigError, RobotModelError
 from smmdesign.robot.model import Robot
-from smmdesign.smm.continuation import ContinuationSettings, trace_smm
-from smmdesign.smm.ik import ArmGeometry, wrap_angles
-from smmdesign.smm.refine import sample_sweep
+from smmdesign.smm.angles import wrap_angles
+from smmdesign.smm.backend import Backend
+from smmdesign.smm.closed_form.ik import ArmGeometry
+from smmdesign.smm.continuation.tracer import ContinuationSettings, trace_smm
 
 METHODS = ("auto", "closed_form", "continuation")
 
@@ -59,8 +61,8 @@ class Generator(Protocol):
         ...
 
     def generate(self, flange_in_base: np.ndarray, max_gap_rad: float,
-                 backend: str) -> LinkedSamples:
-        """Linked samples of the flange poses (M, 4, 4); backend 'numba' or 'numpy'."""
+                 backend: Backend) -> LinkedSamples:
+        """Linked samples of the flange poses (M, 4, 4), the per-sample work by `backend`."""
         ...
 
 
@@ -73,12 +75,12 @@ class ClosedFormGenerator:
     name: str = "closed_form"
 
     def generate(self, flange_in_base: np.ndarray, max_gap_rad: float,
-                 backend: str) -> LinkedSamples:
-        """Sweep and link; backend 'numba' or 'numpy' for the sweep (linking is compiled)."""
-        from smmdesign.smm.link_kernel import link_kernel
+                 backend: Backend) -> LinkedSamples:
+        """Sweep (by `backend`) and link (compiled for both backends)."""
+        from smmdesign.smm.closed_form.link_kernel import link_kernel
 
-        tid, _, q, valid = sample_sweep(self.geometry, flange_in_base, self.step_deg,
-                                        max_gap_rad, backend)
+        tid, _, q, valid = backend.sweep(self.geometry, flange_in_base, self.step_deg,
+                                         max_gap_rad)
         qk, target, node_branch, label, weight = link_kernel(tid, q, valid, max_gap_rad)
         return LinkedSamples(q=qk, target=target, branch=node_branch.astype(np.int8),
                              component=label, arc_weight=weight)
@@ -86,7 +88,7 @@ class ClosedFormGenerator:
 
 @dataclass(frozen=True)
 class ContinuationGenerator:
-    """Numerical continuation of the chain parent_to_joint (7, 4, 4) (continuation.py)."""
+    """Numerical continuation of the chain parent_to_joint (7, 4, 4) (continuation/tracer.py)."""
 
     parent_to_joint: np.ndarray
     wrap_low: np.ndarray  # (7,) lower end of each joint's representative interval
@@ -102,7 +104,7 @@ class ContinuationGenerator:
                                      settings if settings is not None else ContinuationSettings())
 
     def generate(self, flange_in_base: np.ndarray, max_gap_rad: float,
-                 backend: str) -> LinkedSamples:
+                 backend: Backend) -> LinkedSamples:
         """Trace (compiled for both backends: the tracer has no numpy twin)."""
         res = trace_smm(self.parent_to_joint, flange_in_base, max_gap_rad, self.settings)
         return LinkedSamples(q=wrap_angles(res.q, self.wrap_low), target=res.target,
@@ -119,7 +121,8 @@ def wrap_low_of(joint_limits: np.ndarray) -> np.ndarray:
 
 
 def closed_form_applies(robot: Robot) -> bool:
-    """True where the robot has the xArm7 structure the closed form needs (ik.ArmGeometry)."""
+    """True where the robot has the xArm7 structure the closed form needs
+    (closed_form.ik.ArmGeometry)."""
     try:
         ArmGeometry.from_robot(robot)
     except RobotModelError:

@@ -7,10 +7,10 @@ import time
 import numpy as np
 
 import smmdesign
+from smmdesign.artifacts import SCHEMA_VERSION, write_json
 from smmdesign.design import read_design_json
 from smmdesign.environment import Environment
 from smmdesign.evaluate import split_of
-from smmdesign.io import SCHEMA_VERSION, write_json
 from smmdesign.metric.task_metric import MetricSettings, SmmSettings, evaluate_design
 from smmdesign.optimize.objective import evaluation_numbers
 from smmdesign.robot.settings import RobotSettings

@@ -7,10 +7,10 @@ from typing import Any
 
 import pandas as pd
 
+from smmdesign.artifacts import atomic_path
 from smmdesign.config import validate_config
 from smmdesign.fidelity import COLUMNS, FidelitySettings, evaluate_variant_design, sr_gaps
 from smmdesign.fidelity.summary import fidelity_summary
-from smmdesign.io import atomic_path
 from smmdesign.study.common import PathLike
 from smmdesign.study.rule_log import log
 from smmdesign.task.settings import TaskSettings

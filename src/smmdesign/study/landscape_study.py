@@ -8,9 +8,9 @@ from collections.abc import Sequence
 import numpy as np
 
 import smmdesign
+from smmdesign.artifacts import atomic_path, to_plain
 from smmdesign.design import DesignSettings, read_design_json
 from smmdesign.environment import Environment
-from smmdesign.io import atomic_path, to_plain
 from smmdesign.metric.task_metric import MetricSettings, SmmSettings
 from smmdesign.optimize.landscape import (
     LandscapeSettings,

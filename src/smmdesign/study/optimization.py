@@ -6,9 +6,9 @@ from collections.abc import Mapping
 from typing import Any
 
 import smmdesign
+from smmdesign.artifacts import atomic_path, to_plain
 from smmdesign.design import DesignSettings, write_design_json
 from smmdesign.environment import Environment
-from smmdesign.io import atomic_path, to_plain
 from smmdesign.metric.task_metric import MetricSettings, SmmSettings
 from smmdesign.optimize.cache import DesignCache
 from smmdesign.optimize.objective import DesignObjective, scoring_code_hash

@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from smmdesign.artifacts import atomic_path
 from smmdesign.design import DESIGN_FIELDS, read_design_json
 from smmdesign.environment import Environment
-from smmdesign.io import atomic_path
 from smmdesign.metric.task_metric import MetricSettings, SmmSettings, evaluate_design
 from smmdesign.optimize.cache import cache_records
 from smmdesign.optimize.landscape import read_landscape

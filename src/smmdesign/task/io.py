@@ -9,8 +9,8 @@ import h5py
 import numpy as np
 
 import smmdesign
+from smmdesign.artifacts import SCHEMA_VERSION, atomic_path
 from smmdesign.errors import ArtifactError
-from smmdesign.io import SCHEMA_VERSION, atomic_path
 from smmdesign.task.taskset import TaskSet, taskset_problem
 
 KIND = "taskset"

@@ -1,6 +1,6 @@
 """The distance between two segments as one scalar function for the compiled kernels.
 
-The same steps as `smm.geometry.segment_distance` (the numpy reference); the Filter and the
+The same steps as `smm.segment_distance.segment_distance` (the numpy reference); the Filter and the
 arm–arm kernels inline it, so the same IEEE operations give the same verdicts everywhere.
 """
 

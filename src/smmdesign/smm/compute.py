@@ -1,10 +1,10 @@
-"""Generate and Filter: the sampled self-motion manifold of target poses (DESIGN.md §4).
+"""Generate and Filter: the sampled self-motion manifold of target poses.
 
 Generate (generate.py) gives linked samples: the closed form swept over a q7 grid and refined
-adaptively (refine.py), then linked into curves (consecutive samples of a branch, plus joins of
-curve ends within `max_gap_rad`: folds and branch exchanges); or numerical continuation
-(continuation.py) for any 7-revolute chain. Both give arc-length weights and the connected
-components (distinct self-motion manifolds); the Filter here is shared.
+adaptively (closed_form/sweep.py), then linked into curves (consecutive samples of a branch,
+plus joins of curve ends within `max_gap_rad`: folds and branch exchanges); or numerical
+continuation (continuation/) for any 7-revolute chain. Both give arc-length weights and the
+connected components (distinct self-motion manifolds); the Filter (filter/) is shared.
 """
 
 from __future__ import annotations
@@ -15,20 +15,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from smmdesign.errors import SmmDesignError
-from smmdesign.robot.model import Robot, manipulability_of
-from smmdesign.smm.continuation import ContinuationSettings
-from smmdesign.smm.filter import (
-    MOVING_LINKS,
-    Obstacle,
-    capsule_pairs,
-    obstacle_clearance,
-    self_collision_clearance,
-)
+from smmdesign.robot.model import Robot
+from smmdesign.smm.backend import Backend, select_backend
+from smmdesign.smm.closed_form.ik import ArmGeometry
+from smmdesign.smm.continuation.tracer import ContinuationSettings
+from smmdesign.smm.filter.clearance import Obstacle
 from smmdesign.smm.generate import Generator, make_generator
-from smmdesign.smm.ik import ArmGeometry
-
-BACKENDS = ("numba", "numpy")
-_NUMPY_CHUNK = 8192  # samples per batch of the numpy Filter (~50 MB of temporaries)
 
 
 @dataclass(frozen=True)
@@ -84,18 +76,10 @@ class SMM:
                    mu=self.mu[sel], arc_weight=self.arc_weight[sel], n_targets=1)
 
 
-def default_backend() -> str:
-    """'numba' when numba imports (compiled fast path), else 'numpy' (reference path)."""
-    try:
-        import numba  # noqa: F401
-    except ImportError:  # pragma: no cover - numba is in environment.txt
-        return "numpy"
-    return "numba"
-
-
 def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float = 0.5,
                       max_gap_rad: float = 0.02, obstacles: Sequence[Obstacle] = (),
-                      geometry: ArmGeometry | None = None, backend: str | None = None,
+                      geometry: ArmGeometry | None = None,
+                      backend: str | Backend | None = None,
                       method: str = "auto", continuation: ContinuationSettings | None = None,
                       generator: Generator | None = None) -> SMM:
     """Sampled, filtered SMMs of many tool poses (targets) in the robot's base frame.
@@ -111,8 +95,9 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
         obstacles: Obstacles in the base frame, checked against the moving links.
         geometry: Precomputed closed-form constants (derived from `robot` when None).
         backend: 'numba' (compiled) or 'numpy' (reference) for the per-sample work: closed
-            form, refinement test, Filter and μ; default_backend() when None. Curve linking
-            (graph bookkeeping) and the continuation tracer are compiled for both.
+            form, refinement test, Filter and μ; default_backend() when None; or a Backend
+            (backend.select_backend). Curve linking (graph bookkeeping) and the continuation
+            tracer are compiled for both.
         method: Generate implementation: 'auto' (closed form where the robot's structure
             allows it), 'closed_form' or 'continuation' (generate.make_generator).
         continuation: Settings of the continuation tracer (defaults when None).
@@ -128,9 +113,7 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
         raise SmmDesignError(f"step_deg must lie in (0, 90] degrees, got {step_deg!r}")
     if not 0.0 < max_gap_rad <= 1.0:
         raise SmmDesignError(f"max_gap_rad must lie in (0, 1] rad, got {max_gap_rad!r}")
-    backend = backend if backend is not None else default_backend()
-    if backend not in BACKENDS:
-        raise SmmDesignError(f"backend must be one of {BACKENDS}, got {backend!r}")
+    chosen = select_backend(backend)  # the one place the backend is chosen
     gen = generator if generator is not None else make_generator(
         robot, method, step_deg, geometry, continuation)
     m = poses.shape[0]
@@ -145,10 +128,10 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
     finite = np.isfinite(flange).all(axis=(1, 2))
     flange[~finite] = np.eye(4)
     flange[~finite, 0, 3] = 1e3  # unreachable placeholder: no samples
-    linked = gen.generate(flange, max_gap_rad, backend)
+    linked = gen.generate(flange, max_gap_rad, chosen)
     qk, target, node_branch, label, weight = (linked.q, linked.target, linked.branch,
                                               linked.component, linked.arc_weight)
-    stages = _filter(robot, qk, target, flange, list(obstacles), backend)
+    stages = chosen.filter(robot, qk, target, flange, list(obstacles))
     # Guard: every sample within limits reproduces its pose (drops numerically degenerate roots).
     good = stages[0] <= 1e-9
     _, within, self_free, obst_free, mu = stages
@@ -162,52 +145,10 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
                mu=mu, arc_weight=weight, n_targets=m)
 
 
-def _filter(robot: Robot, q: np.ndarray, target: np.ndarray, flange: np.ndarray,
-            obstacles: list[Obstacle], backend: str
-            ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Pose error, stage masks (limits, self-collision, obstacles) and μ of samples q (K, 7)."""
-    k = q.shape[0]
-    self_free = np.zeros(k, dtype=bool)
-    obst_free = np.zeros(k, dtype=bool)
-    if backend == "numba":
-        from smmdesign.environment import HalfSpace
-        from smmdesign.smm.filter_kernel import filter_kernel
-
-        halfspaces = [o for o in obstacles if isinstance(o, HalfSpace)]
-        others = [o for o in obstacles if not isinstance(o, HalfSpace)]
-        caps = robot.capsules
-        pi, pj = capsule_pairs(robot)
-        hs_n = np.array([h.normal for h in halfspaces]).reshape(-1, 3)
-        hs_d = np.array([h.offset for h in halfspaces], dtype=float)
-        err, within, self_cl, hs_cl, mu = filter_kernel(
-            q, target, flange, robot.parent_to_joint, robot.tool_offset, robot.joint_limits,
-            caps.link, caps.a, caps.b, caps.radius, pi, pj,
-            np.isin(caps.link, MOVING_LINKS), hs_n, hs_d)
-        self_free[within] = self_cl[within] > 0.0
-        obst_free[self_free] = hs_cl[self_free] > 0.0 if halfspaces else True
-        if others and obst_free.any():
-            sel = np.flatnonzero(obst_free)
-            links = robot.link_poses(q[sel])
-            obst_free[sel] = obstacle_clearance(robot, links, others) > 0.0
-        return err, within, self_free, obst_free, mu
-    within = robot.within_limits(q)
-    err, mu = np.zeros(k), np.zeros(k)
-    inside = np.flatnonzero(within)
-    for start in range(0, inside.size, _NUMPY_CHUNK):  # bounded memory: ~6 kB per sample
-        sel = inside[start:start + _NUMPY_CHUNK]
-        links = robot.link_poses(q[sel])
-        err[sel] = np.abs(links[:, 7, :3, :] - flange[target[sel], :3, :]).max(axis=(1, 2))
-        mu[sel] = manipulability_of(robot.jacobian_from_links(links))
-        free = self_collision_clearance(robot, links) > 0.0
-        self_free[sel] = free
-        obst_free[sel[free]] = obstacle_clearance(robot, links[free], obstacles) > 0.0
-    return err, within, self_free, obst_free, mu
-
-
 def compute_smm(robot: Robot, pose_in_base: np.ndarray, step_deg: float = 0.5,
                 max_gap_rad: float = 0.02, obstacles: Sequence[Obstacle] = (),
                 method: str = "auto", continuation: ContinuationSettings | None = None,
-                backend: str | None = None) -> SMM:
+                backend: str | Backend | None = None) -> SMM:
     """Sampled, filtered SMM of one tool pose (4, 4) in the base frame; see compute_smm_batch
     (method: 'auto' | 'closed_form' | 'continuation')."""
     pose = np.asarray(pose_in_base, dtype=float)

@@ -10,21 +10,21 @@ import math
 import numpy as np
 from numba import njit
 
-from smmdesign.smm.kernels import _adiff, _gap_at
+from smmdesign.smm.angles import adiff, gap_at
 
 
 @njit(cache=True, inline="always", error_model="numpy")
 def _dist(q: np.ndarray, i: int, j: int, b: int) -> float:  # pragma: no cover - compiled
-    """Euclidean norm of _adiff(q[j, b], q[i, b]), summed in joint order."""
+    """Euclidean norm of adiff(q[j, b], q[i, b]), summed in joint order."""
     acc = 0.0
     for m in range(7):
         d = q[j, b, m] - q[i, b, m]
         acc += d * d
-    if acc < math.pi * math.pi:  # every |difference| < π: _adiff(x, y) == x - y
+    if acc < math.pi * math.pi:  # every |difference| < π: adiff(x, y) == x - y
         return math.sqrt(acc)
     acc = 0.0
     for m in range(7):
-        dlt = _adiff(q[j, b, m], q[i, b, m])
+        dlt = adiff(q[j, b, m], q[i, b, m])
         acc += dlt * dlt
     return math.sqrt(acc)
 
@@ -39,7 +39,7 @@ def edge_kernel(q: np.ndarray, v: np.ndarray, start: int, stop: int, max_gap: fl
         for b in range(8):
             ok = False
             if j != k and v[k, b] and v[j, b]:
-                ok = _gap_at(q, k, b, j, b) <= max_gap
+                ok = gap_at(q, k, b, j, b) <= max_gap
             linked[(k - start) * 8 + b] = ok
 
 
@@ -83,7 +83,7 @@ def thin_kernel(q: np.ndarray, v: np.ndarray, start: int, stop: int, b: int, max
                 cur = cur + 1 if cur + 1 < n else 0
                 if linked[cur * 8 + b]:  # drop cur if its successor is within max_gap of last
                     succ = cur + 1 if cur + 1 < n else 0
-                    if _gap_at(q, start + last, b, start + succ, b) <= max_gap:
+                    if gap_at(q, start + last, b, start + succ, b) <= max_gap:
                         continue
                 kept[n_kept] = ((start + cur) * 8 + b) * 4
                 length[n_kept] = _dist(q, start + last, start + cur, b)
@@ -112,7 +112,7 @@ def nearest_end_kernel(q: np.ndarray, start: int, ends: np.ndarray, max_gap: flo
                 continue
             g = 0.0  # _gap, stopped once j can no longer be the nearest within max_gap
             for m in range(7):
-                dlt = abs(_adiff(eq[i, m], eq[j, m]))
+                dlt = abs(adiff(eq[i, m], eq[j, m]))
                 if dlt > g:
                     g = dlt
                     if g > max_gap or g >= best:
@@ -259,7 +259,7 @@ def link_kernel(tid: np.ndarray, q: np.ndarray, valid: np.ndarray, max_gap: floa
                 ku, bu, kw, bw = start + xu // 8, xu % 8, start + xw // 8, xw % 8
                 acc = 0.0
                 for j in range(7):
-                    dlt = _adiff(q[ku, bu, j], q[kw, bw, j])
+                    dlt = adiff(q[ku, bu, j], q[kw, bw, j])
                     acc += dlt * dlt
                 d = math.sqrt(acc)
                 wa[ou] += d

@@ -1,4 +1,4 @@
-"""Generate: the adaptive q7 sweep of the closed form over many targets (DESIGN.md §4).
+"""Generate: the adaptive q7 sweep of the closed form over many targets.
 
 An interval of q7 is bisected while two consecutive samples of a branch are farther apart than
 `max_gap` (max-norm over joints), or, where a branch ends at a fold, while the branch is farther
@@ -8,27 +8,25 @@ search on the branch's existence margin.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
-from smmdesign.smm.ik import N_BRANCHES, ArmGeometry, angle_diff, ik_fixed_q7_margin
+from smmdesign.smm.angles import angle_diff
+from smmdesign.smm.closed_form.ik import N_BRANCHES, ArmGeometry
 
 MAX_DEPTH = 30  # bisection levels below the grid step
+# The closed form of one backend: (geometry, flange (n, 4, 4), q7 (n,) [rad]) -> q (n, 8, 7)
+# [rad] and margin (n, 8) (<= 0 where the branch exists).
+IkMargin = Callable[[ArmGeometry, np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
 
 
-def _ik_margin(geom: ArmGeometry, flange: np.ndarray, q7: np.ndarray, backend: str
-               ) -> tuple[np.ndarray, np.ndarray]:
-    if backend == "numba":
-        from smmdesign.smm.kernels import ik_kernel
-
-        return ik_kernel(np.ascontiguousarray(flange), np.ascontiguousarray(q7),
-                         geom.packed)
-    return ik_fixed_q7_margin(geom, flange, q7)
-
-
-def _ik(geom: ArmGeometry, flange: np.ndarray, q7: np.ndarray, backend: str
+def _ik(ik_margin: IkMargin, geom: ArmGeometry, flange: np.ndarray, q7: np.ndarray
         ) -> tuple[np.ndarray, np.ndarray]:
-    q, margin = _ik_margin(geom, flange, q7, backend)
+    q, margin = ik_margin(geom, flange, q7)
     return q, margin <= 0.0
+
+
 _FLIP_S4, _FLIP_S6 = 4, 2  # branch index bits: b = 4*s4 + 2*s6 + s2
 
 
@@ -56,8 +54,8 @@ def _split_needed(qa: np.ndarray, va: np.ndarray, qb: np.ndarray, vb: np.ndarray
     return (steep | end_a | end_b).any(axis=1)
 
 
-def _island_q7(geom: ArmGeometry, flange: np.ndarray, grid: np.ndarray, margin: np.ndarray,
-               backend: str) -> tuple[np.ndarray, np.ndarray]:
+def _island_q7(ik_margin: IkMargin, geom: ArmGeometry, flange: np.ndarray, grid: np.ndarray,
+               margin: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Find branch pieces shorter than the grid step: where a branch's existence margin has a
     small local minimum between grid points, minimise it (golden section); return (tid, q7)
     of the minima that lie inside the branch (margin <= 0)."""
@@ -77,7 +75,7 @@ def _island_q7(geom: ArmGeometry, flange: np.ndarray, grid: np.ndarray, margin: 
     rows = np.arange(t.size)
 
     def f(x: np.ndarray) -> np.ndarray:
-        return _ik_margin(geom, flange[t], x, backend)[1][rows, b]
+        return ik_margin(geom, flange[t], x)[1][rows, b]
 
     c, d = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
     fc, fd = f(c), f(d)
@@ -148,30 +146,33 @@ class _Samples:
         return self._v[:self._n]
 
 
-def sample_sweep(geom: ArmGeometry, flange: np.ndarray, step_deg: float, max_gap: float,
-                 backend: str = "numpy", breadth_first: bool = False
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Adaptive q7 sweep over all targets: (tid, q7, q (S,8,7), valid (S,8)) in (tid, q7) order.
-
-    The 'numba' backend runs the whole sweep in one compiled kernel (depth-first, same samples);
-    breadth_first=True runs the array-at-a-time reference below with that backend's IK.
-    """
-    m = flange.shape[0]
+def q7_grid(step_deg: float) -> tuple[np.ndarray, float]:
+    """The initial q7 grid [rad] of step ~step_deg [deg] on [-π, π) (at least 4 points), and
+    the narrowest interval [rad] bisection may produce (MAX_DEPTH levels below the step)."""
     n0 = max(4, int(round(360.0 / step_deg)))
     grid = -np.pi + 2 * np.pi * np.arange(n0) / n0
-    min_width = 2 * np.pi / n0 / 2.0**MAX_DEPTH
-    if backend == "numba" and not breadth_first:
-        from smmdesign.smm.sweep_kernel import sweep_kernel
+    return grid, 2 * np.pi / n0 / 2.0**MAX_DEPTH
 
-        return sweep_kernel(np.ascontiguousarray(flange), grid, max_gap, min_width,
-                            MAX_DEPTH + 8, geom.packed)
+
+def breadth_first_sweep(geom: ArmGeometry, flange: np.ndarray, step_deg: float, max_gap: float,
+                        ik_margin: IkMargin
+                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Adaptive q7 sweep over all targets: (tid, q7, q (S,8,7), valid (S,8)) in (tid, q7) order.
+
+    The array-at-a-time reference: every interval of a round is tested and split at once, the
+    IK by `ik_margin` (the numpy closed form or its compiled twin). The compiled sweep
+    (sweep_kernel.py) splits the same intervals depth first.
+    """
+    m = flange.shape[0]
+    grid, min_width = q7_grid(step_deg)
+    n0 = grid.shape[0]
     tid = np.repeat(np.arange(m), n0)
     q7 = np.tile(grid, m)
-    q, margin = _ik_margin(geom, flange[tid], q7, backend)
-    it, iq7 = _island_q7(geom, flange, grid, margin.reshape(m, n0, N_BRANCHES), backend)
+    q, margin = ik_margin(geom, flange[tid], q7)
+    it, iq7 = _island_q7(ik_margin, geom, flange, grid, margin.reshape(m, n0, N_BRANCHES))
     valid = margin <= 0.0
     if it.size:
-        iq, iv = _ik(geom, flange[it], iq7, backend)
+        iq, iv = _ik(ik_margin, geom, flange[it], iq7)
         tid, q7 = np.r_[tid, it], np.r_[q7, iq7]
         q, valid = np.concatenate([q, iq]), np.concatenate([valid, iv])
         order = np.lexsort((q7, tid))
@@ -196,7 +197,7 @@ def sample_sweep(geom: ArmGeometry, flange: np.ndarray, step_deg: float, max_gap
         mid_q7 = buf.q7[left] + width
         mid_q7 = np.where(mid_q7 >= np.pi, mid_q7 - 2 * np.pi, mid_q7)
         mid_tid = buf.tid[left]
-        mq, mv = _ik(geom, flange[mid_tid], mid_q7, backend)
+        mq, mv = _ik(ik_margin, geom, flange[mid_tid], mid_q7)
         mid = buf.append(mid_tid, mid_q7, mq, mv)
         left, right = np.concatenate([left, mid]), np.concatenate([mid, right])
         width = np.concatenate([width, width])

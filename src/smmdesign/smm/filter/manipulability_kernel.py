@@ -9,7 +9,7 @@ import math
 import numpy as np
 from numba import njit
 
-from smmdesign.smm.lanes import _N_LINK, _ROW, _TIP
+from smmdesign.smm.filter.lanes import _N_LINK, _ROW, _TIP
 
 
 @njit(cache=True, error_model="numpy")

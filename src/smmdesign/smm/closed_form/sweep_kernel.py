@@ -1,7 +1,7 @@
-"""Compiled (numba) adaptive sweep: refine.sample_sweep for all targets in one kernel.
+"""Compiled (numba) adaptive sweep: sweep.breadth_first_sweep for all targets in one kernel.
 
 Per target: the q7 grid, the island search (golden section on a branch's existence margin),
-then depth-first bisection of every interval with the split test of refine.py. Each interval is
+then depth-first bisection of every interval with the split test of sweep.py. Each interval is
 split exactly when the breadth-first numpy reference splits it, so both give the same samples;
 tests hold them equal.
 """
@@ -13,21 +13,22 @@ import math
 import numpy as np
 from numba import njit
 
-from smmdesign.smm.kernels import _gap_at, _ik_row
+from smmdesign.smm.angles import gap_at
+from smmdesign.smm.closed_form.ik_kernel import _ik_row
 
 _RATIO = (math.sqrt(5.0) - 1.0) / 2.0
-_GOLDEN_STEPS = 40  # as refine._island_q7
+_GOLDEN_STEPS = 40  # as sweep._island_q7
 _TWO_PI = 2.0 * math.pi
 
 
 @njit(cache=True, inline="always", error_model="numpy")
 def _end_gap(q: np.ndarray, v: np.ndarray, i: int, b: int) -> float:  # pragma: no cover
-    """Distance of sample i, branch b to the nearer valid fold partner (refine._fold_gap)."""
+    """Distance of sample i, branch b to the nearer valid fold partner (sweep._fold_gap)."""
     best = math.inf
     for flip in (4, 2):
         p = b ^ flip
         if v[i, p]:
-            g = _gap_at(q, i, b, i, p)
+            g = gap_at(q, i, b, i, p)
             if g < best:
                 best = g
     return best
@@ -36,10 +37,10 @@ def _end_gap(q: np.ndarray, v: np.ndarray, i: int, b: int) -> float:  # pragma: 
 @njit(cache=True, inline="always", error_model="numpy")
 def _split(q: np.ndarray, v: np.ndarray, i: int, j: int,
            max_gap: float) -> bool:  # pragma: no cover - compiled
-    """refine._split_needed for the interval between samples i and j."""
+    """sweep._split_needed for the interval between samples i and j."""
     for b in range(8):
         if v[i, b] and v[j, b]:
-            if _gap_at(q, i, b, j, b) > max_gap:
+            if gap_at(q, i, b, j, b) > max_gap:
                 return True
         elif v[i, b]:
             if _end_gap(q, v, i, b) > max_gap:
@@ -86,7 +87,7 @@ def sweep_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width
         fl = flange[t]
         for k in range(n0):
             _ik_row(fl, grid[k], g_q[k], g_m[k], consts, -1)
-        # Islands: branch pieces shorter than the grid step (refine._island_q7).
+        # Islands: branch pieces shorter than the grid step (sweep._island_q7).
         n_cand = 0
         for k in range(n0):
             kp, kn = (k - 1) % n0, (k + 1) % n0

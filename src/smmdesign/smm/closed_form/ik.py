@@ -1,4 +1,4 @@
-"""Closed-form inverse kinematics of the xArm7 for a fixed q7 (DESIGN.md §4).
+"""Closed-form inverse kinematics of the xArm7 for a fixed q7.
 
 With q7 fixed, the wrist W and the link-6 orientation are known; |W - S| fixes q4 (2 roots),
 a pointing problem fixes q6, q5 (2 roots), and ZYZ Euler angles give q1, q2, q3 (2 roots):
@@ -13,6 +13,7 @@ import numpy as np
 
 from smmdesign.errors import RobotModelError
 from smmdesign.robot.model import Robot
+from smmdesign.smm.angles import wrap_angles
 
 N_BRANCHES = 8
 _TOL_STRUCT = 1e-12
@@ -80,16 +81,6 @@ class ArmGeometry:
                            p7=pos[6].copy(), r4=rot[3].copy(), r5=rot[4].copy(),
                            r6=rot[5].copy(), r7=rot[6].copy(), k_b_c=(k, b, c), c0=c0,
                            h=rot[5].T @ np.array([0.0, 0.0, 1.0]), wrap_low=wrap_low)
-
-
-def wrap_angles(q: np.ndarray, low: np.ndarray) -> np.ndarray:
-    """Map angles into [low, low + 2π) per joint (circular joints: low = -π)."""
-    return low + np.mod(q - low, 2 * np.pi)
-
-
-def angle_diff(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """a - b wrapped to [-π, π)."""
-    return np.mod(a - b + np.pi, 2 * np.pi) - np.pi
 
 
 def _rz_apply(angle: np.ndarray, v: np.ndarray) -> np.ndarray:

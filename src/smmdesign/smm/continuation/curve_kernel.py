@@ -1,4 +1,4 @@
-"""Compiled (numba) continuation tracer of self-motion manifolds (continuation.py drives it).
+"""Compiled (numba) continuation tracer of self-motion manifolds (tracer.py drives it).
 
 Per target pose: rounds of many-start damped least-squares IK give points on the manifold; a
 point farther than `max_gap` from every traced sample starts a new component, traced along the
@@ -14,8 +14,13 @@ import math
 import numpy as np
 from numba import njit
 
-from smmdesign.smm.chain_kernel import bordered_solve, damped_step, fk_jacobian, pose_error
-from smmdesign.smm.kernels import _adiff
+from smmdesign.smm.angles import adiff
+from smmdesign.smm.continuation.chain_kernel import (
+    bordered_solve,
+    damped_step,
+    fk_jacobian,
+    pose_error,
+)
 
 # Layout of the `params` vector (continuation.ContinuationSettings.packed).
 P_TOL, P_DAMPING, P_DLS_ITERS, P_MIN_ROUNDS, P_PATIENCE, P_MAX_STEPS, P_COS_TURN = range(7)
@@ -28,7 +33,7 @@ def _gap(a: np.ndarray, b: np.ndarray) -> float:  # pragma: no cover - compiled
     """Max-norm of a - b with every difference wrapped to [-π, π)."""
     g = 0.0
     for m in range(7):
-        d = abs(_adiff(a[m], b[m]))
+        d = abs(adiff(a[m], b[m]))
         if d > g:
             g = d
     return g
@@ -107,7 +112,7 @@ def _near(sq: np.ndarray, n: int, q: np.ndarray, tol: float) -> bool:  # pragma:
     for i in range(n):
         ok = True
         for m in range(7):
-            if abs(_adiff(sq[i, m], q[m])) > tol:
+            if abs(adiff(sq[i, m], q[m])) > tol:
                 ok = False
                 break
         if ok:
@@ -190,7 +195,7 @@ def trace_curve(frames: np.ndarray, target: np.ndarray, q0: np.ndarray, max_gap:
         if count >= 3 and _gap(qc, start) <= max_gap:  # closure: start ahead, same direction
             ahead, align = 0.0, 0.0
             for k in range(7):
-                ahead += _adiff(start[k], qc[k]) * t[k]
+                ahead += adiff(start[k], qc[k]) * t[k]
                 align += t[k] * t0[k]
             if ahead > 0.0 and align > 0.5:
                 closed = True

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from smmdesign.robot.model import Robot
-from smmdesign.smm.sweep import SMM
+from smmdesign.smm.compute import SMM
 
 RIGID_LINKS = (0, 7)  # base, flange (and tool): fixed for all samples of one target's SMM
 
@@ -54,7 +54,7 @@ class PairCompatibility:
 def capsules_in_world(robot: Robot, base_in_world: np.ndarray,
                       q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Capsule ends of the arm (links and tool) in the world, (n, 7) -> (n, C, 3) twice [m]."""
-    from smmdesign.smm.arm_arm_kernel import capsule_ends
+    from smmdesign.smm.pairing.arm_arm_kernel import capsule_ends
 
     caps = robot.capsules
     return capsule_ends(np.ascontiguousarray(q, dtype=float), robot.parent_to_joint,
@@ -83,7 +83,7 @@ def pair_compatibility(robots: tuple[Robot, Robot], bases_in_world: np.ndarray,
     Returns:
         The per-pair results.
     """
-    from smmdesign.smm.arm_arm_kernel import pair_kernel, touch_rigid
+    from smmdesign.smm.pairing.arm_arm_kernel import pair_kernel, touch_rigid
 
     n = smms[0].n_targets
     feasible = np.zeros(n, dtype=bool)

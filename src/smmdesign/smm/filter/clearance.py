@@ -8,9 +8,9 @@ from typing import Protocol
 import numpy as np
 
 from smmdesign.robot.model import Robot
-from smmdesign.smm.geometry import segment_distance
+from smmdesign.smm.segment_distance import segment_distance
 
-# Link pairs that MoveIt's SRDF keeps enabled for the xArm7 (0 = base): DESIGN.md §3. Each
+# Link pairs that MoveIt's SRDF keeps enabled for the xArm7 (0 = base). Each
 # robot carries its own (Robot.self_collision_pairs, from its SRDF); this is the xArm7's, for
 # reference and tests.
 XARM7_SELF_COLLISION_PAIRS: tuple[tuple[int, int], ...] = (

@@ -1,7 +1,7 @@
 """Compiled (numba) Filter stage and manipulability: FK, joint limits, capsule self-collision,
-half-space obstacles and μ per sample, with exactly the formulas of filter.py, geometry.py and
-robot/model.py but μ's determinant (LDLᵀ, not LU, in manipulability_kernel.py); tests hold
-them equal to that reference and to PyBullet.
+half-space obstacles and μ per sample, with exactly the formulas of clearance.py,
+smm/segment_distance.py and robot/model.py but μ's determinant (LDLᵀ, not LU, in
+manipulability_kernel.py); tests hold them equal to that reference and to PyBullet.
 
 The samples within the limits are processed in blocks of `_LANES`: per sample only the limits
 and cos/sin, then each stage as a loop over the block's lanes that LLVM vectorises (no fastmath:
@@ -17,14 +17,14 @@ import math
 import numpy as np
 from numba import njit
 
-from smmdesign.smm.lanes import _LANES, _ROW, _TIP
-from smmdesign.smm.manipulability_kernel import _manipulability
-from smmdesign.smm.segment_kernel import segment_distance_scalar
+from smmdesign.smm.filter.lanes import _LANES, _ROW, _TIP
+from smmdesign.smm.filter.manipulability_kernel import _manipulability
+from smmdesign.smm.segment_distance_kernel import segment_distance_scalar
 
 
 @njit(cache=True, inline="always", error_model="numpy")
 def _segment_distance(ca: np.ndarray, cb: np.ndarray, i: int, j: int) -> float:
-    """Distance between segments ca[i]-cb[i] and ca[j]-cb[j] (same steps as geometry.py)."""
+    """Distance between segments ca[i]-cb[i] and ca[j]-cb[j] (same steps as segment_distance.py)."""
     return segment_distance_scalar(ca[i, 0], ca[i, 1], ca[i, 2], cb[i, 0], cb[i, 1], cb[i, 2],
                                    ca[j, 0], ca[j, 1], ca[j, 2], cb[j, 0], cb[j, 1], cb[j, 2])
 

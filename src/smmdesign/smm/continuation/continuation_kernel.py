@@ -1,5 +1,5 @@
 """Compiled (numba) Generate stage by continuation: seeds, components and arc weights of many
-targets (the stopping rule of the seed rounds is in continuation.py's ContinuationSettings).
+targets (the stopping rule of the seed rounds is in tracer.py's ContinuationSettings).
 """
 
 from __future__ import annotations
@@ -9,7 +9,8 @@ import math
 import numpy as np
 from numba import njit
 
-from smmdesign.smm.continuation_kernel import (
+from smmdesign.smm.angles import adiff
+from smmdesign.smm.continuation.curve_kernel import (
     P_MIN_ROUNDS,
     P_PATIENCE,
     P_TOL,
@@ -23,7 +24,6 @@ from smmdesign.smm.continuation_kernel import (
     dls_ik,
     trace_curve,
 )
-from smmdesign.smm.kernels import _adiff
 
 _MAX_SPAWN = 64  # starting points queued next to branch points, per component
 
@@ -32,7 +32,7 @@ _MAX_SPAWN = 64  # starting points queued next to branch points, per component
 def _edge(sq: np.ndarray, i: int, j: int) -> float:  # pragma: no cover - compiled
     acc = 0.0
     for m in range(7):
-        d = _adiff(sq[j, m], sq[i, m])
+        d = adiff(sq[j, m], sq[i, m])
         acc += d * d
     return math.sqrt(acc)
 

@@ -1,6 +1,6 @@
-"""Compiled (numba) closed form: the 8 IK branches per q7 (ik.py's formulas) and the joint-space
-distances the sweep and the linking share. Tests hold them equal to the numpy reference; the
-sweep is in sweep_kernel.py, the linking in link_kernel.py, the Filter in filter_kernel.py.
+"""Compiled (numba) closed form: the 8 IK branches per q7 (ik.py's formulas). Tests hold them
+equal to the numpy reference; the sweep is in sweep_kernel.py, the linking in link_kernel.py,
+the joint-space distances they share in smm/angles.py.
 """
 
 from __future__ import annotations
@@ -11,15 +11,6 @@ import numpy as np
 from numba import njit
 
 _TWO_PI = 2.0 * math.pi
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _adiff(a: float, b: float) -> float:
-    """a - b wrapped to [-π, π)."""
-    d = a - b
-    if -math.pi <= d < math.pi:
-        return d
-    return (d + math.pi) % _TWO_PI - math.pi
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -246,21 +237,3 @@ def ik_kernel(flange: np.ndarray, q7: np.ndarray, consts: np.ndarray
     for k in range(n):
         _ik_row(flange[k], q7[k], q_out[k], m_out[k], consts, -1)
     return q_out, m_out
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _gap_at(q: np.ndarray, i: int, bi: int, j: int, bj: int) -> float:  # pragma: no cover
-    """Max-norm joint distance of q[i, bi] and q[j, bj], angles mod 2π, read as scalars (no
-    array views); fast when no difference needs wrapping (then _adiff(x, y) == x - y)."""
-    g = 0.0
-    for m in range(7):
-        a = abs(q[i, bi, m] - q[j, bj, m])
-        g = a if a > g else g
-    if g < math.pi:  # every (non-NaN) difference is in range
-        return g
-    g = 0.0
-    for m in range(7):
-        dlt = abs(_adiff(q[i, bi, m], q[j, bj, m]))
-        if dlt > g:
-            g = dlt
-    return g

@@ -141,7 +141,7 @@ def trace_smm(parent_to_joint: np.ndarray, flange_in_base: np.ndarray, max_gap_r
     Returns:
         The traced samples of every target.
     """
-    from smmdesign.smm.tracer_kernel import continuation_kernel
+    from smmdesign.smm.continuation.continuation_kernel import continuation_kernel
 
     settings = settings if settings is not None else ContinuationSettings()
     flange = np.ascontiguousarray(np.asarray(flange_in_base, dtype=float).reshape(-1, 4, 4))
