@@ -98,7 +98,7 @@ def test_equal_time_baseline_gets_the_pso_runs_time(tmp_path: Path) -> None:
     from smmdesign.design import read_design_json, write_design_json
     from smmdesign.study.settings import StudySettings
 
-    st = StudySettings.from_config(load_config(Path(__file__).parents[1] / "config/test.yaml"))
+    st = StudySettings.from_config(load_config(Path(__file__).parents[2] / "config/test.yaml"))
     study.tasks(st.tasks, st.environment.ridge, "train", tmp_path / "train.h5")
     write_design_json(tmp_path / "MD.json", "MD", np.zeros(5), 0.0, 10, 0.5)
     study.baseline(st.robot, st.environment, st.design, st.baseline, st.task_metric,

@@ -38,7 +38,7 @@ MIN_DEPTH = 0.0035  # [m] every mesh vertex this deep inside its capsules (fitte
 
 
 def _load_module(name: str):
-    path = Path(__file__).resolve().parents[1] / "tools" / f"{name}.py"
+    path = Path(__file__).resolve().parents[2] / "tools" / f"{name}.py"
     spec = importlib.util.spec_from_file_location(f"_tools_{name}", path)
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)

@@ -130,8 +130,9 @@ def test_smm_reproduces_poses_and_finds_the_generating_configuration(arm):
 @pytest.mark.parametrize("name", ["panda", "iiwa7"])
 def test_smm_finds_300_generating_configurations(name):
     """The issue's proof per robot on 300 poses; the FK check on every 10th sample (every sample
-    of 30 poses: the test above). The xArm7's: tests/test_smm.py (500 configurations, within
-    0.02 rad) and tests/test_continuation.py (300 poses, traced samples reproduce them)."""
+    of 30 poses: the test above). The xArm7's: tests/smm/closed_form/test_closed_form.py (500
+    configurations, within 0.02 rad) and tests/smm/continuation/test_continuation.py (300
+    poses, traced samples reproduce them)."""
     _check_smm(load_robot(name), N_SMM, seed=2026, fk_stride=10)
 
 

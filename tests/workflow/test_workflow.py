@@ -13,7 +13,7 @@ import h5py
 import matplotlib.image as mpimg
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 TINY_TASKSETS = ["train", "heldout_00", "heldout_01"]
 METHODS = ["MD", "MD-E", "E", "B"]  # config/test.yaml
