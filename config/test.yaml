@@ -33,7 +33,7 @@ fidelity:                         # one reading of two of the paper's designs
        train: {md: 0.039, success_rate: 1.0}, heldout: {md: 0.0291, success_rate: 0.782}}
     - {name: B, rho: {x: 0.65, y: 0.44, z: 0.39, pitch_deg: 132.0, camber_deg: -1.0},
        train: {md: 0.035, success_rate: 0.65}, heldout: {md: 0.0298, success_rate: 0.609}}
-  variants:                       # a variant with an override: tests/test_fidelity.py
+  variants:                       # a variant with an override: tests/fidelity/test_fidelity.py
     - {name: facing+full_axis, override: {tasks: {region: {side: facing}},
                                           environment: {ridge: {height_is: full_axis}}}}
 
