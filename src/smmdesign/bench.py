@@ -25,10 +25,10 @@ from smmdesign.robot import ROBOTS, Robot, load_robot, load_xarm7
 from smmdesign.robot.reference import PyBulletArm
 from smmdesign.robot.settings import RobotSettings
 from smmdesign.smm import SMM, SmmSettings, compute_smm_batch
-from smmdesign.smm.continuation import trace_smm
-from smmdesign.smm.filter import MOVING_LINKS
-from smmdesign.smm.ik import ArmGeometry
-from smmdesign.smm.kernels import ik_kernel
+from smmdesign.smm.closed_form.ik import ArmGeometry
+from smmdesign.smm.closed_form.ik_kernel import ik_kernel
+from smmdesign.smm.continuation.tracer import trace_smm
+from smmdesign.smm.filter.clearance import MOVING_LINKS
 from smmdesign.study_model import StudyModel
 from smmdesign.task import generate_taskset
 

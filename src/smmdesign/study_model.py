@@ -31,12 +31,12 @@ from typing import Any
 
 import numpy as np
 
+from smmdesign.artifacts import to_plain
 from smmdesign.design.parameterization import DualArmMount, Parameterization
 from smmdesign.design.settings import make_parameterization
 from smmdesign.design.shoulder import shoulder_feasible
 from smmdesign.environment import Environment
 from smmdesign.errors import ConfigError, RobotModelError
-from smmdesign.io import to_plain
 from smmdesign.metric.criteria import (
     best_configurations,
     manipulability_density,
@@ -48,12 +48,12 @@ from smmdesign.metric.task_metric import DesignEvaluation
 from smmdesign.robot.model import Robot
 from smmdesign.robot.settings import RobotSettings
 from smmdesign.robot.tool import attach_tool
-from smmdesign.smm.arm_arm import pair_compatibility
 from smmdesign.smm.cache import SmmCacheArm, write_smm_cache
+from smmdesign.smm.closed_form.ik import ArmGeometry
+from smmdesign.smm.compute import compute_smm_batch
 from smmdesign.smm.generate import make_generator
-from smmdesign.smm.ik import ArmGeometry
+from smmdesign.smm.pairing.arm_arm import pair_compatibility
 from smmdesign.smm.settings import SmmSettings
-from smmdesign.smm.sweep import compute_smm_batch
 from smmdesign.task.taskset import TaskSet
 
 MODEL_SECTIONS = ("robot", "environment", "smm", "metric", "design")  # config sections read

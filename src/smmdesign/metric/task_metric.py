@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from smmdesign.errors import ConfigError
-from smmdesign.smm.sweep import SMM
+from smmdesign.smm.compute import SMM
 
 METRICS = ("MD", "M")
 

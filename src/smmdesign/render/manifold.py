@@ -14,8 +14,8 @@ from typing import Any
 
 import numpy as np
 
+from smmdesign.artifacts import atomic_path
 from smmdesign.errors import ConfigError
-from smmdesign.io import atomic_path
 
 
 @functools.cache

@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from smmdesign.errors import ConfigError
-from smmdesign.smm.continuation import ContinuationSettings
+from smmdesign.smm.continuation.tracer import ContinuationSettings
 from smmdesign.smm.generate import METHODS as GENERATE_METHODS
 
 

@@ -7,9 +7,9 @@ import time
 import numpy as np
 
 import smmdesign
+from smmdesign.artifacts import SCHEMA_VERSION, write_json
 from smmdesign.design import read_design_json
 from smmdesign.evaluate import split_of
-from smmdesign.io import SCHEMA_VERSION, write_json
 from smmdesign.optimize.objective import evaluation_numbers
 from smmdesign.study.common import PathLike, read_tasks
 from smmdesign.study.rule_log import log

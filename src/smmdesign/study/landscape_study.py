@@ -8,8 +8,8 @@ from collections.abc import Sequence
 import numpy as np
 
 import smmdesign
+from smmdesign.artifacts import atomic_path
 from smmdesign.design import DesignSettings, read_design_json
-from smmdesign.io import atomic_path
 from smmdesign.optimize.landscape import (
     LandscapeSettings,
     merge_shards,

@@ -6,8 +6,8 @@ from collections.abc import Mapping
 from typing import Any
 
 import smmdesign
+from smmdesign.artifacts import atomic_path
 from smmdesign.design import DesignSettings, write_design_json
-from smmdesign.io import atomic_path
 from smmdesign.optimize.cache import DesignCache
 from smmdesign.optimize.objective import DesignObjective, scoring_code_hash
 from smmdesign.optimize.pso import run_pso

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from smmdesign.artifacts import atomic_path
 from smmdesign.design import read_design_json
-from smmdesign.io import atomic_path
 from smmdesign.optimize.cache import cache_records
 from smmdesign.optimize.landscape import read_landscape
 from smmdesign.optimize.objective import DesignObjective

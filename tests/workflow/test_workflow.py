@@ -1,0 +1,462 @@
+"""The Snakemake workflow: dry runs, lint, the SLURM profile, bad configs, and the tiny study."""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import h5py
+import matplotlib.image as mpimg
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+TINY_TASKSETS = ["train", "heldout_00", "heldout_01"]
+METHODS = ["MD", "MD-E", "E", "B"]  # config/test.yaml
+
+
+def _copy_workflow(dest: Path) -> Path:
+    """A copy of the workflow files (not results/) so runs leave nothing in the repository."""
+    dest.mkdir(parents=True, exist_ok=True)
+    shutil.copy(ROOT / "Snakefile", dest / "Snakefile")
+    for folder in ("workflow", "config", "profiles"):
+        shutil.copytree(ROOT / folder, dest / folder, symlinks=False)
+    return dest
+
+
+def _snakemake(workdir: Path, *args: str, timeout: float = 600) -> subprocess.CompletedProcess:
+    return subprocess.run([*SNAKEMAKE, *args], cwd=workdir, capture_output=True, text=True,
+                          timeout=timeout)
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return _copy_workflow(tmp_path_factory.mktemp("wf"))
+
+
+@pytest.mark.slow  # runs snakemake
+@pytest.mark.parametrize("extra", [[], ["--configfile", "config/test.yaml"]])
+def test_dry_run(workdir: Path, extra: list[str]) -> None:
+    res = _snakemake(workdir, "-n", "--cores", "2", *extra)
+    assert res.returncode == 0, res.stderr
+    from smmdesign.config import default_config
+
+    fid = default_config()["fidelity"]
+    n_default = len(fid["variants"]) * len(fid["paper_designs"])
+    n_sets, n_pso, n_methods, n_fidelity = (11, 4, 7, n_default) if not extra else (3, 2, 4, 2)
+    for rule, count in (("tasks", n_sets), ("optimize", n_pso), ("smm", n_methods * n_sets),
+                        ("render", n_methods), ("fidelity_job", n_fidelity)):
+        assert any(line.split()[:2] == [rule, str(count)] for line in res.stdout.splitlines()), (
+            rule, res.stdout[-2000:])
+
+
+@pytest.mark.slow  # runs snakemake
+@pytest.mark.parametrize(("study", "folder", "fields"), [
+    ("panda", "results/panda", ("x", "y", "z", "pitch_deg", "camber_deg")),
+    ("iiwa", "results/iiwa", ("x", "y", "z", "pitch_deg", "camber_deg")),
+    ("table", "results/table", ("x", "y", "z", "tilt_deg")),
+])
+def test_other_studies_schedule_everything_in_their_folder(workdir: Path, study: str,
+                                                           folder: str,
+                                                           fields: tuple[str, ...]) -> None:
+    """config/panda.yaml, iiwa.yaml, table.yaml: every rule but fidelity, into their folder."""
+    res = _snakemake(workdir, "-n", "--cores", "2", "--configfile", f"config/{study}.yaml")
+    assert res.returncode == 0, res.stderr
+    outputs = re.findall(r"^\s+output: (.+)$", res.stdout, flags=re.M)
+    files = [p.strip() for line in outputs for p in line.split(",")]
+    assert files and all(p.startswith(folder + "/") for p in files), files[:5]
+    jobs = {line.split()[0] for line in res.stdout.splitlines()
+            if len(line.split()) == 2 and line.split()[1].isdigit()}
+    assert {"pso_run", "landscape_shard", "baseline", "viewer", "smm"} <= jobs
+    assert not jobs & {"fidelity", "fidelity_job"}
+    from smmdesign.config import load_config
+    from smmdesign.design import DesignSettings
+
+    cfg = load_config(workdir / "config" / f"{study}.yaml")
+    assert DesignSettings.from_config(cfg["design"]).space.fields == fields
+
+
+@pytest.mark.slow  # runs snakemake
+def test_lint(workdir: Path) -> None:
+    res = _snakemake(workdir, "--lint")
+    assert res.returncode == 0, res.stdout + res.stderr
+
+
+@pytest.mark.slow  # runs snakemake
+def test_slurm_profile_dry_run(workdir: Path) -> None:
+    res = _snakemake(workdir, "-n", "--profile", "profiles/slurm")
+    assert res.returncode == 0, res.stderr
+
+
+@pytest.mark.slow  # runs snakemake
+@pytest.mark.parametrize(("setting", "message"), [
+    ("optimizer: {pso: {n_particles: 0}}", "'optimizer.pso.n_particles': got 0"),
+    ("design: {space: {x: {min: 0.0, max: 0.7, step: 0.3}}}",
+     "'design.space.x.step': 0.3 does not divide"),
+    ("robot: {urdf: missing.urdf}", "'robot.urdf': 'missing.urdf' is not a readable file"),
+    ("tasks: {n_pairs: 20, colour: red}", "unknown key(s) ['colour']"),
+])
+def test_bad_config_stops_the_workflow(workdir: Path, tmp_path: Path, setting: str,
+                                       message: str) -> None:
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(setting + "\n")
+    res = _snakemake(workdir, "-n", "--cores", "1", "--configfile", str(bad))
+    assert res.returncode != 0
+    out = res.stdout + res.stderr  # Snakemake 9 prints errors on stdout
+    assert "ConfigError" in out and message in out
+
+
+# ---- the tiny study, end to end -----------------------------------------------------------------
+def _run_tiny(dest: Path, cores: int, *targets: str) -> Path:
+    wd = _copy_workflow(dest)
+    # targets before --configfile, which takes every following argument as a file
+    res = _snakemake(wd, "--cores", str(cores), *targets, "--configfile", "config/test.yaml")
+    assert res.returncode == 0, res.stderr[-5000:]
+    return wd
+
+
+# The second run, on one core, makes what --cores changes: a PSO run and the baseline (one
+# worker process instead of two); the rest is the same code either way.
+ONE_CORE_TARGETS = ("results/designs/MD.json", "results/designs/B.json")
+
+
+@pytest.fixture(scope="module")
+def tiny_runs(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=2) as pool:  # the one-core run beside the other
+        two = pool.submit(_run_tiny, tmp_path_factory.mktemp("tiny2"), 2)
+        one = pool.submit(_run_tiny, tmp_path_factory.mktemp("tiny1"), 1, *ONE_CORE_TARGETS)
+        return two.result(), one.result()
+
+
+@pytest.mark.slow
+def test_tiny_study_outputs(tiny_runs: tuple[Path, Path]) -> None:
+    wd = tiny_runs[0]
+    res = wd / "results"
+    for ts in TINY_TASKSETS:
+        with h5py.File(res / "tasks" / f"{ts}.h5") as f:
+            assert f["P"].shape == (3, 4, 4) and f["C"].shape == (3, 4, 4)
+            assert bool(f.attrs["complete"])
+    with h5py.File(res / "tasks" / "expected.h5") as f:
+        assert f["P"].shape == (6, 4, 4)  # optimizer.expected.n_pairs
+    for method in METHODS:
+        design = json.loads((res / "designs" / f"{method}.json").read_text())
+        assert design["method"] == method and set(design["rho"]) == {
+            "x", "y", "z", "pitch_deg", "camber_deg"}
+        for ts in TINY_TASKSETS:
+            with h5py.File(res / "smm" / method / f"{ts}.h5") as f:
+                assert bool(f.attrs["complete"])
+        img = mpimg.imread(res / "figures" / "designs" / f"{method}.png")
+        assert img.shape[:2] == (240, 320)
+        assert mpimg.imread(res / "figures" / "smm" / f"{method}.png").shape[0] > 100
+        html = (res / "viewer" / f"{method}.html").read_text()
+        assert "<script" in html and not re.search(r"<script[^>]*src=", html)  # embedded
+    from smmdesign.evaluate import read_metrics_csv
+
+    metrics = read_metrics_csv(res / "evaluation" / "metrics.csv")
+    assert len(metrics) == len(METHODS) * len(TINY_TASKSETS)
+    assert (metrics["n_targets"] == 3).all()
+    assert set(metrics["split"]) == {"train", "heldout"}
+    table = (res / "evaluation" / "table.md").read_text()
+    assert all(f"| {m} |" in table for m in METHODS)
+    for name in ("success_rate", "manipulability_density", "md_vs_sr", "convergence",
+                 "designs", "fidelity", "anytime", "pareto", "landscape"):
+        assert mpimg.imread(res / "figures" / f"{name}.png").shape[0] > 100, name
+    history = (res / "optimize" / "MD_history.csv").read_text().splitlines()
+    assert len(history) == 1 + 2  # header + 2 PSO iterations
+    assert (res / "optimize" / "MD_cache.h5").exists()
+    assert (wd / "logs" / "optimize" / "MD.log").stat().st_size > 0
+    assert (wd / "benchmarks" / "optimize" / "MD.tsv").exists()
+    import pandas as pd
+
+    runs = pd.read_csv(res / "optimization" / "runs.csv")
+    assert sorted(zip(runs["budget"], runs["seed"], strict=True)) == [
+        ("4x2", 0), ("4x2", 1), ("4x3", 0), ("4x3", 1)]
+    assert (runs["evaluations"] <= [8 if b == "4x2" else 12 for b in runs["budget"]]).all()
+    pareto = pd.read_csv(res / "optimization" / "pareto.csv")
+    assert pareto["non_dominated"].any() and len(pareto) >= 162  # every swept design
+    with h5py.File(res / "landscape" / "landscape.h5") as f:
+        assert f["rho"].shape == (162, 5) and bool(f.attrs["complete"])
+    fidelity = pd.read_csv(res / "fidelity" / "paper_designs.csv")
+    assert len(fidelity) == 1 * 2 * len(TINY_TASKSETS)  # variants x paper designs x sets
+    report = _snakemake(wd, "--configfile", "config/test.yaml", "--report", "report.html")
+    assert report.returncode == 0, report.stderr[-3000:]
+    assert (wd / "report.html").stat().st_size > 10_000
+
+
+@pytest.mark.slow
+def test_tiny_study_is_deterministic_across_cores(tiny_runs: tuple[Path, Path]) -> None:
+    a, b = (wd / "results" for wd in tiny_runs)
+    for target in ONE_CORE_TARGETS:
+        da = json.loads((a / target.removeprefix("results/")).read_text())
+        db = json.loads((b / target.removeprefix("results/")).read_text())
+        da.pop("seconds"), db.pop("seconds")
+        assert da == db, target
+
+
+# ---- what a config edit reruns ------------------------------------------------------------------
+def _downstream(smm: int, designs: int) -> dict[str, int]:
+    """What follows from `designs` new designs: their smm jobs, the table, the pictures, the
+    landscape's and the Pareto front's comparison with the methods."""
+    return {"smm": smm, "metrics": 1, "figures": 1, "render": designs, "designs_panel": 1,
+            "smm_figure": designs, "viewer": designs, "landscape_figure": 1, "pareto": 1}
+
+
+_FIDELITY = {"fidelity_job": 2, "fidelity": 1}  # 1 variant x 2 paper designs
+_STUDY = {"pso_run": 4, "runs": 1, "anytime": 1}  # MD x 2 budgets x 2 seeds
+_LANDSCAPE = {"landscape_shard": 2, "landscape": 1}
+_ALL = {"tasks": 3, "expected_tasks": 1, "optimize": 2, "expert": 1, "baseline": 1,
+        "convergence": 1, **_downstream(smm=12, designs=4), **_FIDELITY, **_STUDY,
+        **_LANDSCAPE}
+_SCORING = {k: v for k, v in _ALL.items() if k not in ("tasks", "expected_tasks")}
+RERUNS = [  # one changed key -> exactly the jobs that depend on it (tiny study: 3 task sets)
+    ("tasks: {seed: 7}", _ALL),
+    ("tasks: {sigma1: 0.3}", _ALL),
+    ("environment: {ridge: {height: 0.9}}", _ALL),  # the canopy the peppers are drawn in
+    ("smm: {max_gap_rad: 0.15}", {k: v for k, v in _SCORING.items() if k != "baseline"}),
+    ("robot: {tool_offset: [0.0, 0.0, 0.15]}", _SCORING),
+    ("environment: {ground: false}", _SCORING),
+    ("metric: {pepper_arm: 1}", _SCORING),
+    # the optimizer study and the landscape run in study.model (the paper's: arm_arm false)
+    ("metric: {arm_arm: false}", {k: v for k, v in _SCORING.items()
+                                  if k not in ("baseline", *_STUDY, *_LANDSCAPE)}),
+    ("optimizer: {pso: {inertia: 0.6}}", {"optimize": 2, "convergence": 1, **_STUDY,
+                                          **_downstream(smm=6, designs=2)}),
+    ("optimizer: {expected: {n_pairs: 5}}", {"expected_tasks": 1, "optimize": 1,
+                                             "convergence": 1, **_downstream(smm=3, designs=1)}),
+    ("baseline: {controller: {lam: 0.02}}", {"baseline": 1, **_downstream(smm=3, designs=1)}),
+    ("design: {expert: {x: 0.2}}", {"expert": 1, **_downstream(smm=3, designs=1)}),
+    ("design: {space: {z: {min: 0.2, max: 0.95, step: 0.025}}}",
+     {"optimize": 2, "baseline": 1, "convergence": 1, **_STUDY, **_LANDSCAPE,
+      **_downstream(smm=9, designs=3)}),
+    ("study: {seeds: [0, 2]}", {"pso_run": 2, "runs": 1, "anytime": 1, "pareto": 1}),
+    ("landscape: {shards: 3}", {"landscape_shard": 3, "landscape": 1, "landscape_figure": 1,
+                                "pareto": 1}),
+    ("render: {width: 400}", {"render": 4, "designs_panel": 1, "smm_figure": 4}),  # ghosts too
+    ("render: {viewer_configs: 30}", {"viewer": 4}),
+    ("tasks: {n_heldout: 3}", {"tasks": 1, "smm": 4, "metrics": 1, "figures": 1,  # heldout_02
+                               "runs": 1, **_FIDELITY}),
+    ("study: {model: {metric: {arm_arm: true}}}",
+     {**_STUDY, **_LANDSCAPE, "landscape_figure": 1, "pareto": 1}),
+    ("fidelity: {variants: [{name: facing+full_axis, override: {tasks: "
+     "{region: {side: facing}}}}]}", {"fidelity_job": 2, "fidelity": 1}),
+]
+
+
+def _scheduled(stdout: str) -> dict[str, int]:
+    """Rule -> job count of a dry run's job-stats table (without the target rule `all`)."""
+    jobs = {}
+    for line in stdout.splitlines():
+        parts = line.split()
+        if len(parts) == 2 and parts[1].isdigit() and parts[0] in {*_ALL, "all"}:
+            jobs[parts[0]] = int(parts[1])
+    jobs.pop("all", None)
+    return jobs
+
+
+@pytest.mark.slow
+def test_a_config_edit_reruns_exactly_what_depends_on_it(tiny_runs: tuple[Path, Path],
+                                                          tmp_path: Path) -> None:
+    wd = tiny_runs[0]
+    res = _snakemake(wd, "-n", "--cores", "2", "--configfile", "config/test.yaml")
+    assert res.returncode == 0 and "Nothing to be done" in res.stdout, res.stdout[-2000:]
+    from concurrent.futures import ThreadPoolExecutor
+
+    def dry_run(i: int) -> subprocess.CompletedProcess:
+        path = tmp_path / f"overlay_{i}.yaml"
+        path.write_text(RERUNS[i][0] + "\n")
+        return _snakemake(wd, "-n", "--nolock", "--cores", "2", "--configfile",
+                          "config/test.yaml", str(path))
+
+    with ThreadPoolExecutor(max_workers=2) as pool:  # one dry run per core
+        results = list(pool.map(dry_run, range(len(RERUNS))))
+    for (overlay, expected), res in zip(RERUNS, results, strict=True):
+        assert res.returncode == 0, res.stderr[-2000:]
+        assert _scheduled(res.stdout) == expected, (overlay, res.stdout[-3000:])
+
+
+def test_code_fingerprints_follow_the_imports(tmp_path: Path) -> None:
+    """Editing one module changes the fingerprint of exactly the rules whose code imports it."""
+    import smmdesign
+    from smmdesign.fingerprint import code_fingerprint
+    from smmdesign.study import RULE_MODULES, rule_module
+
+    root = tmp_path / "smmdesign"
+    shutil.copytree(Path(smmdesign.__file__).parent, root,
+                    ignore=shutil.ignore_patterns("__pycache__", "*.stl"))
+
+    def prints() -> dict[str, str]:
+        modules = {rule_module(rule) for rule in RULE_MODULES}  # rules share modules
+        by_module = {m: code_fingerprint(m, root=root) for m in modules}
+        return {rule: by_module[rule_module(rule)] for rule in RULE_MODULES}
+
+    before = prints()
+    assert before == {rule: code_fingerprint(rule_module(rule)) for rule in RULE_MODULES}
+    # everything that scores designs (the optimizer-study modules both score and summarise)
+    scoring = {"optimize", "expert", "smm", "fidelity_job", "fidelity", "pso_run", "runs",
+               "anytime", "pareto", "landscape_shard", "landscape", "landscape_figure"}
+    pictures = {"render", "designs_panel", "smm_figure", "viewer"}
+    for module, changed in (("smm/filter/clearance.py", scoring),
+                            ("smm/closed_form/sweep_kernel.py", scoring),
+                            ("smm/angles.py", scoring), ("smm/backend.py", scoring),
+                            ("metric/criteria.py", scoring),
+                            ("task/generator.py", {"tasks", "expected_tasks", "fidelity_job",
+                                                   "fidelity"}),
+                            ("optimize/mmc.py", {"baseline"}),
+                            ("optimize/pso.py", {"optimize", "pso_run"}),
+                            ("render/scene.py", pictures),
+                            ("plots/boxplots.py", {"figures", "convergence"}),
+                            ("evaluate/table.py", {"metrics"}),
+                            ("robot/xarm7.urdf", scoring | pictures | {"baseline"})):
+        path = root / module
+        original = path.read_bytes()
+        path.write_bytes(original + b"\n# edited\n")
+        from smmdesign.fingerprint import _fingerprint
+
+        _fingerprint.cache_clear()
+        after = prints()
+        path.write_bytes(original)
+        _fingerprint.cache_clear()
+        assert {r for r in RULE_MODULES if after[r] != before[r]} == changed, module
+
+
+# ---- rule functions on tiny inputs (no Snakemake) -----------------------------------------------
+def test_tasks_and_expert_rules(tmp_path: Path) -> None:
+    import numpy as np
+
+    from smmdesign import study
+    from smmdesign.config import load_config
+    from smmdesign.design import read_design_json
+    from smmdesign.study.settings import StudySettings
+    from smmdesign.task import read_taskset
+
+    cfg = load_config(ROOT / "config/test.yaml")
+    st = StudySettings.from_config(cfg)
+    study.tasks(st.tasks, st.environment.ridge, "train", tmp_path / "train.h5")
+    study.tasks(st.tasks, st.environment.ridge, "heldout_01", tmp_path / "heldout_01.h5")
+    train, held = read_taskset(tmp_path / "train.h5"), read_taskset(tmp_path / "heldout_01.h5")
+    assert train.P.shape == (3, 4, 4) and held.C.shape == (3, 4, 4)
+    assert not np.allclose(train.P, held.P)  # distinct seeds
+    # C_i = P_i Ty(d): the cut point sits d along P's y axis.
+    d = cfg["tasks"]["peduncle_offset"]
+    np.testing.assert_allclose(train.C[:, :3, 3], train.P[:, :3, 3] + d * train.P[:, :3, 1],
+                               atol=1e-12)
+    study.expert(st.model, st.design, tmp_path / "train.h5", tmp_path / "E.json")
+    design = read_design_json(tmp_path / "E.json")
+    np.testing.assert_allclose(design["rho"], [0.175, 0.35, 0.4, 0.0, 0.0])
+    assert design["method"] == "E" and design["objective"] == design["md"] >= 0.0
+
+
+def test_logged_sends_errors_to_the_log(tmp_path: Path) -> None:
+    from smmdesign import study
+
+    with pytest.raises(ZeroDivisionError), study.logged(tmp_path / "rule.log"):
+        study.log.info("starting")
+        print("to stderr", file=sys.stderr)
+        _ = 1 / 0
+    text = (tmp_path / "rule.log").read_text()
+    assert "starting" in text and "to stderr" in text and "ZeroDivisionError" in text
+    assert sys.stderr is sys.__stderr__ or "rule.log" not in str(sys.stderr)
+
+
+def _fake_core(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Stand-ins for StudyModel.evaluate / write_smm_cache with the documented interface."""
+    import types
+
+    import numpy as np
+
+    from smmdesign.study_model import StudyModel
+
+    def evaluate(self, rho, tasks, record=False):
+        n = tasks.P.shape[0]
+        score = float(np.exp(-np.sum(((np.asarray(rho) - [0.3, 0.2, 0.5, 90, 25])
+                                      / [0.5, 0.3, 0.5, 90, 90]) ** 2)))
+        reach = np.ones((n, 2), bool)
+        return types.SimpleNamespace(success_rate=1.0, md=0.04 * score, m=0.08 * score,
+                                     tau_md=0.04 * score * n, tau_m=0.08 * score * n,
+                                     n_targets=n, shoulders_feasible=True,
+                                     pair_md=np.full(n, 0.04 * score),
+                                     pair_m=np.full(n, 0.08 * score), reachable=reach,
+                                     best_q=np.zeros((n, 2, 7)), paper_success_rate=1.0,
+                                     pair_feasible=np.ones(n, bool),
+                                     compatible_fraction=np.ones(n), arm_targets=("P", "C"))
+
+    def write_smm_cache(self, path, evaluation, rho):
+        with h5py.File(path, "w") as f:
+            f.attrs["complete"] = True
+
+    monkeypatch.setattr(StudyModel, "evaluate", evaluate)
+    monkeypatch.setattr(StudyModel, "write_smm_cache", write_smm_cache)
+
+
+def test_optimize_and_smm_rules_with_a_fake_core(tmp_path: Path,
+                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+    import numpy as np
+    import pandas as pd
+
+    from smmdesign import study
+    from smmdesign.config import load_config
+    from smmdesign.design import read_design_json
+    from smmdesign.study.settings import StudySettings
+
+    _fake_core(monkeypatch)
+    st = StudySettings.from_config(load_config(ROOT / "config/test.yaml"))
+    study.tasks(st.tasks, st.environment.ridge, "train", tmp_path / "train.h5")
+    paths = {k: tmp_path / f"MD_{k}" for k in ("design.json", "history.csv", "cache.h5")}
+    study.optimize(st.model, st.design, st.pso, "MD", tmp_path / "train.h5",
+                   paths["design.json"], paths["history.csv"], paths["cache.h5"], threads=1)
+    design = read_design_json(paths["design.json"])
+    hist = pd.read_csv(paths["history.csv"])
+    assert list(hist["iteration"]) == [0, 1]
+    assert np.all(np.diff(hist["best_objective"]) >= 0)
+    assert design["objective"] == pytest.approx(hist["best_objective"].iloc[-1])
+    assert design["evaluations"] <= 8 and paths["cache.h5"].exists()
+    # A rerun answers every design from the persistent cache.
+    study.optimize(st.model, st.design, st.pso, "MD", tmp_path / "train.h5",
+                   paths["design.json"], paths["history.csv"], paths["cache.h5"], threads=1)
+    rerun = read_design_json(paths["design.json"])
+    assert rerun["new_evaluations"] == 0 and rerun["evaluations"] == design["evaluations"]
+    study.evaluate(st.model, "MD", "train", paths["design.json"], tmp_path / "train.h5",
+                   tmp_path / "smm.h5", tmp_path / "summary.json")
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["split"] == "train" and summary["n_targets"] == 3
+    assert len(summary["best_q"]) == 3 and len(summary["best_q"][0][0]) == 7
+
+
+def test_baseline_rule(tmp_path: Path) -> None:
+    import numpy as np
+
+    from smmdesign import study
+    from smmdesign.config import load_config
+    from smmdesign.design import SearchSpace, read_design_json
+    from smmdesign.study.settings import StudySettings
+
+    cfg = load_config(ROOT / "config/test.yaml")
+    st = StudySettings.from_config(cfg)
+    study.tasks(st.tasks, st.environment.ridge, "train", tmp_path / "train.h5")
+    study.baseline(st.model, st.design, st.baseline, tmp_path / "train.h5",
+                   tmp_path / "B.json")
+    design = read_design_json(tmp_path / "B.json")
+    budget = cfg["baseline"]["restarts"] * cfg["baseline"]["max_evals_per_restart"]
+    assert design["method"] == "B" and 1 <= design["evaluations"] <= budget
+    lower, upper = SearchSpace.from_config(cfg["design"]["space"]).bounds
+    assert np.all(design["rho"] >= lower) and np.all(design["rho"] <= upper)
+    assert 0.0 <= design["mmc_success_rate"] <= 1.0 and design["objective"] >= 0.0
+
+
+@pytest.mark.slow
+def test_reported_pairs_do_not_collide_in_pybullet(tiny_runs: tuple[Path, Path]) -> None:
+    """The best_q of every successful pair of every design and task set: both arms apart."""
+    from smmdesign.config import load_config
+    from smmdesign.evaluate.arm_arm_check import colliding_best_pairs
+    from smmdesign.robot.settings import RobotSettings
+
+    cfg = load_config(ROOT / "config/test.yaml")
+    checked, bad = colliding_best_pairs(tiny_runs[0] / "results",
+                                        RobotSettings.from_config(cfg["robot"]))
+    assert checked >= 3 and bad == []
