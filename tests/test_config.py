@@ -17,6 +17,7 @@ from smmdesign.config import (
 )
 from smmdesign.design import DesignSettings
 from smmdesign.errors import ConfigError
+from smmdesign.robot.registry import packaged_file
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -140,6 +141,22 @@ BAD = [
     ({"baseline": {"controller": {"safety": 1.0}}}, "'baseline.controller.safety': 1.0"),
     ({"baseline": {"method": "BFGS"}}, "'baseline.method': got 'BFGS'"),
     ({"render": {"width": 8}}, "'render.width': got 8; expected a value >= 16"),
+    ({"tasks": {"region": {"z_min": 0.6, "z_max": 0.2}}},
+     "'tasks.region': tasks.region.z_min 0.6 must be below z_max 0.2 [m]"),
+    ({"tasks": {"region": {"z_min": 0.3, "z_max": 0.3}}}, "must be below z_max 0.3"),
+    ({"tasks": {"region": {"z_min": 0.5}}}, "does not meet the ridge, whose height is 0.4 m"),
+    ({"tasks": {"region": {"z_min": 0.7}}, "environment": {"ridge": {"height_is": "full_axis"}}},
+     "does not meet the ridge, whose height is 0.4 m"),
+    ({"tasks": {"region": {"z_min": 0.3, "z_max": 0.300001, "shell_depth": 1e-9}}},
+     "holds no point of the ridge"),
+    ({"results": ""}, "'results': got ''; expected a string of at least 1 character(s)"),
+    ({"results": "."}, "'results': got '.'; expected a folder of its own"),
+    ({"results": "a/.."}, "'results': got 'a/..'; expected a folder of its own"),
+    ({"results": "/"}, "'results': got '/'; expected a folder of its own"),
+    ({"results": "~/study"}, "~ is not expanded"),
+    ({"results": "results/{metric}"}, "expected a folder without braces"),
+    ({"results": "results\nx"}, "without control characters"),
+    ({"results": 3}, "'results': got 3; expected a value of type string"),
 ]
 
 
@@ -148,6 +165,22 @@ def test_bad_config_is_refused(cfg: dict, message: str) -> None:
     with pytest.raises(ConfigError) as info:
         validate_config(cfg)
     assert message in str(info.value)
+
+
+@pytest.mark.parametrize("folder", ["results", "results/panda", "./out/", "../elsewhere",
+                                    "/scratch/me/study", "/tmp/with space/study", "results-2"])
+def test_results_folder_relative_or_absolute(folder: str) -> None:
+    assert validate_config({"results": folder})["results"] == folder
+
+
+def test_default_tools_on_another_arm_are_refused_at_validation(tmp_path: Path) -> None:
+    """The xArm tool models on another arm: refused by validate_config, not first by a job."""
+    urdf = tmp_path / "arm.urdf"
+    urdf.write_bytes(packaged_file("xarm7.urdf").read_bytes())
+    for robot in ({"urdf": str(urdf)}, {"name": "panda"}):
+        with pytest.raises(ConfigError, match=r"'robot.tools.pepper'.*set robot.tools to null"):
+            validate_config({"robot": robot})
+        assert validate_config({"robot": {**robot, "tools": None}})["robot"]["tools"] is None
 
 
 def test_non_urdf_file_is_refused(tmp_path: Path) -> None:

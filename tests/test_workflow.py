@@ -81,6 +81,25 @@ def test_other_studies_schedule_everything_in_their_folder(workdir: Path, study:
 
 
 @pytest.mark.slow  # runs snakemake
+def test_absolute_results_folder_holds_every_file(workdir: Path, tmp_path: Path) -> None:
+    """An absolute `results:` (with a trailing slash): every output, log and benchmark of the
+    tiny study lies under it, so two studies never share a log."""
+    folder = tmp_path / "scratch" / "study"
+    extra = tmp_path / "abs.yaml"
+    extra.write_text(f"results: {folder}/\n")
+    res = _snakemake(workdir, "-n", "--cores", "2", "--configfile", "config/test.yaml",
+                     str(extra))
+    assert res.returncode == 0, res.stderr
+    files = [p.strip() for line in re.findall(r"^\s+(?:output|log|benchmark): (.+)$",
+                                               res.stdout, flags=re.M)
+             for p in line.split(",")]
+    kinds = set(re.findall(r"^\s+(output|log|benchmark): ", res.stdout, flags=re.M))
+    assert kinds == {"output", "log", "benchmark"}
+    assert files and all(p.startswith(f"{folder}/") and "//" not in p for p in files), [
+        p for p in files if not p.startswith(f"{folder}/")][:5]
+
+
+@pytest.mark.slow  # runs snakemake
 def test_lint(workdir: Path) -> None:
     res = _snakemake(workdir, "--lint")
     assert res.returncode == 0, res.stdout + res.stderr
@@ -99,15 +118,35 @@ def test_slurm_profile_dry_run(workdir: Path) -> None:
      "'design.space.x.step': 0.3 does not divide"),
     ("robot: {urdf: missing.urdf}", "'robot.urdf': 'missing.urdf' is not a readable file"),
     ("tasks: {n_pairs: 20, colour: red}", "unknown key(s) ['colour']"),
+    ("results: '~/study'", "'results': got '~/study'"),
+    ("tasks: {region: {z_min: 0.6, z_max: 0.2}}", "tasks.region.z_min 0.6 must be below z_max"),
+    ("robot: {urdf: '{tmp}/six.urdf', tools: null}", "has 6 revolute joints; expected a 7-DOF"),
 ])
 def test_bad_config_stops_the_workflow(workdir: Path, tmp_path: Path, setting: str,
                                        message: str) -> None:
+    """Refused at workflow start (the dry run), not inside a job."""
+    _six_joint_urdf(tmp_path / "six.urdf")
     bad = tmp_path / "bad.yaml"
-    bad.write_text(setting + "\n")
+    bad.write_text(setting.replace("{tmp}", str(tmp_path)) + "\n")
     res = _snakemake(workdir, "-n", "--cores", "1", "--configfile", str(bad))
     assert res.returncode != 0
     out = res.stdout + res.stderr  # Snakemake 9 prints errors on stdout
     assert "ConfigError" in out and message in out
+
+
+def _six_joint_urdf(path: Path) -> None:
+    """The packaged xArm7 without its last joint and link (and without mesh visuals)."""
+    import xml.etree.ElementTree as ET
+
+    from smmdesign.robot.registry import packaged_file
+
+    root = ET.parse(packaged_file("xarm7.urdf")).getroot()
+    for element in list(root):
+        if element.get("name") in ("joint7", "link7"):
+            root.remove(element)
+        for visual in element.findall("visual"):
+            element.remove(visual)
+    ET.ElementTree(root).write(path)
 
 
 # ---- the tiny study, end to end -----------------------------------------------------------------
@@ -170,8 +209,9 @@ def test_tiny_study_outputs(tiny_runs: tuple[Path, Path]) -> None:
     history = (res / "optimize" / "MD_history.csv").read_text().splitlines()
     assert len(history) == 1 + 2  # header + 2 PSO iterations
     assert (res / "optimize" / "MD_cache.h5").exists()
-    assert (wd / "logs" / "optimize" / "MD.log").stat().st_size > 0
-    assert (wd / "benchmarks" / "optimize" / "MD.tsv").exists()
+    assert (res / "logs" / "optimize" / "MD.log").stat().st_size > 0
+    assert (res / "benchmarks" / "optimize" / "MD.tsv").exists()
+    assert not (wd / "logs").exists() and not (wd / "benchmarks").exists()
     import pandas as pd
 
     runs = pd.read_csv(res / "optimization" / "runs.csv")

@@ -12,17 +12,23 @@ import copy
 import hashlib
 import json
 import math
+import os
 from collections.abc import Iterator, Mapping
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
 import jsonschema
+import numpy as np
 import yaml
 from jsonschema import Draft202012Validator, validators
 
 from smmdesign.design.settings import DesignSettings
+from smmdesign.environment.environment import from_config as environment_from_config
 from smmdesign.errors import ConfigError
+from smmdesign.robot.settings import RobotSettings
+from smmdesign.robot.urdf_check import urdf_problems
+from smmdesign.task.settings import TaskSettings
 
 
 def schema_path() -> Path:
@@ -71,6 +77,7 @@ def _describe(error: jsonschema.ValidationError) -> str:
         "type": f"a value of type {bound}",
         "enum": f"one of {bound}",
         "const": f"{bound!r}",
+        "minLength": f"a string of at least {bound} character(s)",
         "minItems": f"at least {bound} items",
         "maxItems": f"at most {bound} items",
         "uniqueItems": "items without repetition",
@@ -100,9 +107,49 @@ def _schema_errors(cfg: dict[str, Any], schema: dict[str, Any]) -> list[str]:
     return out
 
 
+def _results_errors(value: str) -> list[str]:
+    """The results folder: relative or absolute, but a folder of its own that Snakemake can
+    name (no wildcard braces, no control characters, no unexpanded ~)."""
+    field = "config field 'results'"
+    if any(ord(ch) < 32 for ch in value):
+        return [f"{field}: got {value!r}; expected a folder name without control characters "
+                "(newlines, tabs)"]
+    if "{" in value or "}" in value:
+        return [f"{field}: got {value!r}; expected a folder without braces (Snakemake reads "
+                "{...} as a wildcard)"]
+    if value.startswith("~"):
+        return [f"{field}: got {value!r}; expected a relative or absolute path (~ is not "
+                "expanded: write the absolute path, e.g. /home/me/study)"]
+    if os.path.normpath(value) in (".", "/", "//"):
+        return [f"{field}: got {value!r}; expected a folder of its own (relative to the "
+                "working directory, e.g. results/mystudy, or absolute, e.g. /scratch/me/study), "
+                "not the working directory or the file system's root"]
+    return []
+
+
+def _region_errors(cfg: dict[str, Any]) -> list[str]:
+    """`tasks.region` as the task jobs read it: bounds in order and a non-empty region of the
+    configured ridge (estimated on 100,000 uniform candidates of its bounding box)."""
+    try:
+        region = TaskSettings.from_config(cfg["tasks"]).region
+        ridge = environment_from_config(cfg["environment"]).ridge
+        if region.is_volume:
+            return []
+        lower, upper = region.bounding_box(ridge)
+    except ConfigError as exc:
+        return [f"config field 'tasks.region': {exc}"]
+    rng = np.random.default_rng(0)
+    local = lower + rng.random((100_000, 3)) * (upper - lower)
+    if not region.contains_local(ridge, local).any():
+        return [f"config field 'tasks.region': {region} holds no point of the ridge "
+                f"(height {ridge.height} m, width {ridge.width} m); expected a wider band or "
+                "shell"]
+    return []
+
+
 def _semantic_errors(cfg: dict[str, Any]) -> list[str]:
     """Checks a JSON schema cannot express: grid ranges, files, cross-field limits."""
-    out: list[str] = []
+    out: list[str] = _results_errors(cfg["results"])
     try:
         DesignSettings.from_config(cfg["design"])
     except ConfigError as exc:
@@ -113,19 +160,17 @@ def _semantic_errors(cfg: dict[str, Any]) -> list[str]:
             out.append(f"config field {key!r}: got {vec!r}; expected a finite 3-vector [m]")
     urdf = cfg["robot"]["urdf"]
     if urdf is not None:
-        path = Path(urdf)
-        if not path.is_file():
+        if not Path(urdf).is_file():
             out.append(f"config field 'robot.urdf': {urdf!r} is not a readable file; expected "
                        "the path of a URDF file or null for the package's xArm7")
         else:
-            try:
-                head = path.read_bytes()
-            except OSError as exc:
-                out.append(f"config field 'robot.urdf': cannot read {urdf!r} ({exc})")
-            else:
-                if b"<robot" not in head:
-                    out.append(f"config field 'robot.urdf': {urdf!r} is not a URDF (no <robot> "
-                               "element); expected a URDF file or null")
+            out += [f"config field 'robot.urdf': {urdf!r} {problem}"
+                    for problem in urdf_problems(urdf)]
+    try:  # what the jobs' robot settings refuse, e.g. the xArm tools on another arm
+        RobotSettings.from_config(cfg["robot"])
+    except ConfigError as exc:
+        out.append(str(exc))
+    out += _region_errors(cfg)
     ctrl = cfg["baseline"]["controller"]
     if not ctrl["safety"] < ctrl["influence"]:
         out.append(f"config field 'baseline.controller.safety': {ctrl['safety']} is not below "

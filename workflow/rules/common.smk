@@ -1,4 +1,5 @@
 # Config validation and the names of everything the study produces.
+import os
 import re
 from pathlib import Path
 
@@ -12,7 +13,7 @@ from smmdesign.study import rule_module
 # naming the field, the value and what is allowed.
 validate_config(config, schema=Path(workflow.basedir) / "workflow/schemas/config.schema.yaml")
 
-RESULTS = config["results"]
+RESULTS = os.path.normpath(config["results"])  # "./results/" and "results" alike
 
 
 def res(path):

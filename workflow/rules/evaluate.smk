@@ -15,9 +15,9 @@ rule smm:
         metric=section("metric"),
         code=code("smm"),
     log:
-        "logs/smm/{method}/{taskset}.log",
+        res("logs/smm/{method}/{taskset}.log"),
     benchmark:
-        "benchmarks/smm/{method}/{taskset}.tsv"
+        res("benchmarks/smm/{method}/{taskset}.tsv")
     conda:
         "../envs/smmdesign.yaml"
     script:
@@ -40,7 +40,7 @@ rule metrics:
     params:
         code=code("metrics"),
     log:
-        "logs/evaluation/metrics.log",
+        res("logs/evaluation/metrics.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:

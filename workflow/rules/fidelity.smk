@@ -16,7 +16,7 @@ rule fidelity_job:
         design=fidelity_design,
         code=code("fidelity_job"),
     log:
-        "logs/fidelity/{variant}/{design}.log",
+        res("logs/fidelity/{variant}/{design}.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:
@@ -42,7 +42,7 @@ rule fidelity:
         fidelity=section("fidelity", exclude=("enabled",)),
         code=code("fidelity"),
     log:
-        "logs/fidelity/fidelity.log",
+        res("logs/fidelity/fidelity.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:

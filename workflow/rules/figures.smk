@@ -28,7 +28,7 @@ rule figures:
     params:
         code=code("figures"),
     log:
-        "logs/figures/figures.log",
+        res("logs/figures/figures.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:
@@ -48,7 +48,7 @@ rule convergence:
             category="Figures",
         ),
     log:
-        "logs/figures/convergence.log",
+        res("logs/figures/convergence.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:
@@ -73,7 +73,7 @@ rule render:
         render=section("render", exclude=("ghosts", "viewer_configs", "mesh_cell")),
         code=code("render"),
     log:
-        "logs/figures/designs/{method}.log",
+        res("logs/figures/designs/{method}.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:
@@ -94,7 +94,7 @@ rule designs_panel:
     params:
         code=code("designs_panel"),
     log:
-        "logs/figures/designs.log",
+        res("logs/figures/designs.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:
@@ -124,7 +124,7 @@ rule smm_figure:
         render=section("render", exclude=("inset", "viewer_configs", "mesh_cell")),
         code=code("smm_figure"),
     log:
-        "logs/figures/smm/{method}.log",
+        res("logs/figures/smm/{method}.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:
@@ -149,7 +149,7 @@ rule viewer:
         render=section("render", exclude=("width", "height", "inset", "ghosts")),
         code=code("viewer"),
     log:
-        "logs/viewer/{method}.log",
+        res("logs/viewer/{method}.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:

@@ -15,9 +15,9 @@ rule landscape_shard:
         landscape=section("landscape"),
         code=code("landscape_shard"),
     log:
-        "logs/landscape/{shard}.log",
+        res("logs/landscape/{shard}.log"),
     benchmark:
-        "benchmarks/landscape/{shard}.tsv"
+        res("benchmarks/landscape/{shard}.tsv")
     conda:
         "../envs/smmdesign.yaml"
     script:
@@ -33,7 +33,7 @@ rule landscape:
         design=section("design", exclude=("expert",)),
         code=code("landscape"),
     log:
-        "logs/landscape/landscape.log",
+        res("logs/landscape/landscape.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:
@@ -59,7 +59,7 @@ rule landscape_figure:
         metric=study_section("metric"),
         code=code("landscape_figure"),
     log:
-        "logs/landscape/figure.log",
+        res("logs/landscape/figure.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:

@@ -19,9 +19,9 @@ rule optimize:
         # outputs of a failed or rerun job, and the cache must survive both.
         cache=res("optimize/{metric}_cache.h5"),
     log:
-        "logs/optimize/{metric}.log",
+        res("logs/optimize/{metric}.log"),
     benchmark:
-        "benchmarks/optimize/{metric}.tsv"
+        res("benchmarks/optimize/{metric}.tsv")
     threads: 2
     conda:
         "../envs/smmdesign.yaml"
@@ -42,7 +42,7 @@ rule expert:
         design=section("design", exclude=("space",)),
         code=code("expert"),
     log:
-        "logs/designs/E.log",
+        res("logs/designs/E.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:
@@ -64,9 +64,9 @@ rule baseline:
     wildcard_constraints:
         method=one_of(BASELINES),
     log:
-        "logs/designs/{method}.log",
+        res("logs/designs/{method}.log"),
     benchmark:
-        "benchmarks/designs/{method}.tsv"
+        res("benchmarks/designs/{method}.tsv")
     threads: 2
     conda:
         "../envs/smmdesign.yaml"

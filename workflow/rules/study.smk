@@ -21,9 +21,9 @@ rule pso_run:
         # rule's when study.model is {})
         cache=STUDY_CACHE,
     log:
-        "logs/optimization/{metric}/{budget}/seed{seed}.log",
+        res("logs/optimization/{metric}/{budget}/seed{seed}.log"),
     benchmark:
-        "benchmarks/optimization/{metric}/{budget}/seed{seed}.tsv"
+        res("benchmarks/optimization/{metric}/{budget}/seed{seed}.tsv")
     threads: 2
     conda:
         "../envs/smmdesign.yaml"
@@ -45,7 +45,7 @@ rule runs:
         metric=study_section("metric"),
         code=code("runs"),
     log:
-        "logs/optimization/runs.log",
+        res("logs/optimization/runs.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:
@@ -65,7 +65,7 @@ rule anytime:
     params:
         code=code("anytime"),
     log:
-        "logs/optimization/anytime.log",
+        res("logs/optimization/anytime.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:
@@ -94,7 +94,7 @@ rule pareto:
         caches=expand(STUDY_CACHE, metric=[m for m in STUDY_METRICS if not m.endswith("-E")]),
         code=code("pareto"),
     log:
-        "logs/optimization/pareto.log",
+        res("logs/optimization/pareto.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:

@@ -10,7 +10,7 @@ rule tasks:
         ridge=section("environment.ridge"),
         code=code("tasks"),
     log:
-        "logs/tasks/{taskset}.log",
+        res("logs/tasks/{taskset}.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:
@@ -26,7 +26,7 @@ rule expected_tasks:
         expected=section("optimizer.expected"),
         code=code("expected_tasks"),
     log:
-        "logs/tasks/expected.log",
+        res("logs/tasks/expected.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:

@@ -67,11 +67,13 @@ $defs:
 properties:
   results:
     description: >
-      Folder every output of the workflow goes to (relative to the working directory), so that
-      studies of other arms or parameterizations (config/panda.yaml, config/iiwa.yaml) sit
-      beside the default one.
+      Folder every output of the workflow goes to, its logs/ and benchmarks/ included: relative
+      to the working directory (so that studies of other arms or parameterizations,
+      config/panda.yaml, config/iiwa.yaml, sit beside the default one) or absolute (e.g. a
+      cluster's scratch disk). Not the working directory itself, no leading ~ (write the
+      absolute path), no braces (Snakemake reads them as wildcards).
     type: string
-    pattern: "^[A-Za-z0-9_.][A-Za-z0-9_./-]*$"
+    minLength: 1
     default: results
   robot:
     description: The arm mounted twice (element (i) of the paper).
