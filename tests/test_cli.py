@@ -1,8 +1,10 @@
 """The `smmdesign` command: evaluate, inspect, errors."""
 
 import json
+import re
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -103,3 +105,228 @@ def test_view_writes_one_self_contained_html(taskset, coarse_config, tmp_path, c
     assert "smmdesign view: design 0.3, 0.2, 0.5, 90, 25" in text  # the title names the design
     assert "<script src=" not in text  # plotly.js embedded
     assert "slider('smm-pair'" in text  # the pair slider, built by the embedded script
+
+
+# ---- a well-kept command line: help, version, negative designs, several configs ----------------
+def test_version_and_help_of_every_command(capsys):
+    import smmdesign
+
+    with pytest.raises(SystemExit) as info:
+        main(["--version"])
+    assert info.value.code == 0 and f"smmdesign {smmdesign.__version__}" in capsys.readouterr().out
+    for command in ("evaluate", "inspect", "render", "view"):
+        with pytest.raises(SystemExit) as info:
+            main([command, "--help"])
+        out = capsys.readouterr().out
+        assert info.value.code == 0, command
+        assert "examples:" in out and f"smmdesign {command} " in out.split("examples:")[1]
+        description = out.split("\n\n")[1]  # the paragraph after the usage
+        assert len(description.split()) >= 10, (command, description)
+
+
+@pytest.mark.parametrize("argv, design", [
+    (["--design", "-0.05,0.3,0.5,90,25"], "-0.05,0.3,0.5,90,25"),
+    (["--design=-0.05,0.3,0.5,90,25"], "-0.05,0.3,0.5,90,25"),
+    (["--design", "-.5,-1e-3,0.5,-90,-25"], "-.5,-1e-3,0.5,-90,-25"),
+    (["--design", "0.3,-0.2,0.5,90,25"], "0.3,-0.2,0.5,90,25"),
+])
+def test_negative_numbers_in_design_parse(argv, design):
+    from smmdesign.cli import _join_negative_designs, build_parser
+
+    args = build_parser().parse_args(
+        _join_negative_designs(["evaluate", *argv, "--taskset", "t.h5", "--json"]))
+    assert args.design == design and args.taskset == "t.h5" and args.json
+
+
+def test_design_option_without_value_is_still_refused(capsys):
+    with pytest.raises(SystemExit) as info:
+        main(["evaluate", "--design", "--taskset", "t.h5"])
+    assert info.value.code == 2 and "expected one argument" in capsys.readouterr().err
+
+
+def test_negative_design_and_several_configs_evaluate(taskset, coarse_config, tmp_path, capsys):
+    """--design -0.05,... (inside the default space) with two config files: the later one
+    overrides the earlier one's invalid step, as snakemake merges several --configfile."""
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("smm:\n  step_deg: -1\n  max_gap_rad: 0.1\n")
+    code = main(["evaluate", "--design", "-0.05,0.3,0.5,90,25", "--taskset", str(taskset),
+                 "--config", str(bad), str(coarse_config), "--json"])
+    captured = capsys.readouterr()
+    assert code == 0, captured.err
+    assert 0.0 <= json.loads(captured.out)["success_rate"] <= 1.0
+    assert "smmdesign: scoring the design on 3 pepper pairs" in captured.err  # progress
+    code = main(["evaluate", "--design", "-0.05,0.3,0.5,90,25", "--taskset", str(taskset),
+                 "--config", str(coarse_config), "--config", str(bad)])
+    err = capsys.readouterr().err
+    assert code == 2 and "'smm.step_deg': got -1" in err and str(bad) in err
+
+
+# ---- output paths checked before the work -------------------------------------------------------
+@pytest.fixture
+def no_work(monkeypatch):
+    """Fail the test if a command starts scoring the design."""
+    import smmdesign.cli as cli
+
+    class Worked(BaseException):  # not an Exception: main does not turn it into a message
+        pass
+
+    def refuse(args):
+        raise Worked("the design was evaluated before the output was checked")
+
+    monkeypatch.setattr(cli, "_evaluated", refuse)
+
+
+@pytest.mark.parametrize("command", ["render", "view"])
+@pytest.mark.parametrize("case, message", [
+    ("missing_folder", "does not exist (create it first)"),
+    ("directory", "is a directory; expected a file name"),
+    ("read_only", "cannot write into folder '/proc'"),
+    ("suffix", "unknown file type '.gif'"),
+    ("no_suffix", "unknown file type '(no suffix)'"),
+])
+def test_bad_output_is_refused_before_any_work(command, case, message, taskset, tmp_path,
+                                               no_work, capsys):
+    suffix = ".png" if command == "render" else ".html"
+    output = {"missing_folder": tmp_path / "nowhere" / f"x{suffix}",
+              "directory": tmp_path,
+              "read_only": Path("/proc") / f"x{suffix}",  # no one may create files in /proc
+              "suffix": tmp_path / "x.gif",
+              "no_suffix": tmp_path / "x"}[case]
+    code = main([command, "--design", "0.3,0.2,0.5,90,25", "--taskset", str(taskset),
+                 "--output", str(output)])
+    err = capsys.readouterr().err
+    assert code == 2 and message in err and len(err.strip().splitlines()) == 1, err
+    assert err.startswith(f"smmdesign {command}: error: --output")
+    allowed = ".png, .jpg, .jpeg" if command == "render" else ".html, .htm"
+    if case in ("suffix", "no_suffix"):
+        assert f"expected one of {allowed}" in err
+
+
+def test_render_writes_jpeg_for_a_jpg_suffix(taskset, coarse_config, tmp_path, capsys):
+    from PIL import Image
+
+    small = tmp_path / "small.yaml"
+    small.write_text("render:\n  width: 96\n  height: 64\n")
+    out = tmp_path / "design.jpg"
+    assert main(["render", "--design", "0.3,0.2,0.5,90,25", "--taskset", str(taskset),
+                 "--output", str(out), "--config", str(coarse_config), str(small)]) == 0
+    assert out.read_bytes()[:3] == b"\xff\xd8\xff"  # JPEG, not PNG bytes
+    with Image.open(out) as image:
+        assert image.format == "JPEG" and image.size == (96, 64)
+    assert not [p for p in tmp_path.iterdir() if p.suffix == ".tmp"]  # no temporary left
+
+
+def test_missing_or_directory_taskset(tmp_path, no_work, capsys):
+    for taskset, message in ((tmp_path, "is a directory"), (tmp_path / "x.h5", "does not exist")):
+        assert main(["view", "--design", "0.3,0.2,0.5,90,25", "--taskset", str(taskset),
+                     "--output", str(tmp_path / "v.html")]) == 2
+        assert f"--taskset {str(taskset)!r} {message}" in capsys.readouterr().err
+
+
+# ---- inspect: damaged files and directories ------------------------------------------------------
+def _smm_like(path):
+    import h5py
+    import numpy as np
+
+    with h5py.File(path, "w") as f:
+        f.attrs["kind"], f.attrs["complete"] = "smm_cache_test", True
+        q = f.create_group("arm0").create_dataset(
+            "q", data=np.random.default_rng(0).random((4000, 7)), chunks=(500, 7),
+            compression="gzip")
+        return q.id.get_chunk_info(3).byte_offset
+
+
+def test_inspect_refuses_a_damaged_header(taskset, tmp_path, capsys):
+    data = bytearray(taskset.read_bytes())
+    data[:8] = b"garbage!"
+    bad = tmp_path / "bad.h5"
+    bad.write_bytes(bytes(data))
+    assert main(["inspect", str(bad)]) == 2
+    captured = capsys.readouterr()
+    assert "is not a readable HDF5 file" in captured.err and captured.out == ""
+    assert len(captured.err.strip().splitlines()) == 1
+
+
+def test_inspect_refuses_an_unreadable_dataset(tmp_path, capsys):
+    good = tmp_path / "good.h5"
+    offset = _smm_like(good)
+    assert main(["inspect", str(good)]) == 0 and "/arm0/q: (4000, 7)" in capsys.readouterr().out
+    data = bytearray(good.read_bytes())
+    data[offset:offset + 64] = bytes(range(64))  # a compressed chunk of /arm0/q
+    bad = tmp_path / "bad.h5"
+    bad.write_bytes(bytes(data))
+    assert main(["inspect", str(bad)]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""  # no normal summary
+    assert "dataset /arm0/q cannot be read" in captured.err
+
+
+def test_inspect_on_randomly_damaged_files_fails_cleanly(taskset, tmp_path, capsys):
+    """Random byte damage in the first 4 KiB (headers, attributes, B-trees) of 150 copies:
+    either a summary (exit 0) or a message (exit 2), never an unexpected exception."""
+    import numpy as np
+
+    data = taskset.read_bytes()
+    rng = np.random.default_rng(7)
+    codes = set()
+    for case in range(150):
+        damaged = bytearray(data)
+        offset, n = int(rng.integers(0, min(len(data), 4096))), int(rng.integers(1, 32))
+        damaged[offset:offset + n] = rng.integers(0, 256, n, dtype=np.uint8).tobytes()
+        path = tmp_path / f"d{case}.h5"
+        path.write_bytes(bytes(damaged))
+        code = main(["inspect", str(path)])
+        err = capsys.readouterr().err
+        assert code in (0, 2) and "unexpected" not in err, (case, err)
+        codes.add(code)
+    assert codes == {0, 2}
+
+
+def test_inspect_a_directory(tmp_path, capsys):
+    assert main(["inspect", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "is a directory" in err and "does not exist" not in err
+
+
+def test_inspect_broken_csv_and_json_list(tmp_path, capsys):
+    csv = tmp_path / "bad.csv"
+    csv.write_bytes(b"\xff\xfe\x00garbage")
+    json_list = tmp_path / "list.json"
+    json_list.write_text("[1, 2]")
+    assert main(["inspect", str(csv)]) == 2
+    assert "is not a readable CSV table" in capsys.readouterr().err
+    assert main(["inspect", str(json_list)]) == 2
+    assert "expected an object" in capsys.readouterr().err
+
+
+# ---- every failure: a one-line message and status 2; progress on stderr --------------------------
+def test_unexpected_errors_are_one_line_unless_traceback(monkeypatch, tmp_path, capsys):
+    import smmdesign.inspect
+
+    def boom(path):
+        raise RuntimeError("kaboom")
+
+    monkeypatch.setattr(smmdesign.inspect, "summarize", boom)
+    assert main(["inspect", str(tmp_path / "x.h5")]) == 2
+    err = capsys.readouterr().err
+    assert err.strip() == ("smmdesign inspect: error: unexpected RuntimeError: kaboom (rerun "
+                           "with --traceback to see where)")
+    with pytest.raises(RuntimeError, match="kaboom"):
+        main(["--traceback", "inspect", str(tmp_path / "x.h5")])
+
+
+def test_compile_notice_once_and_periodic_lines(monkeypatch, capsys):
+    import smmdesign.cli as cli
+
+    monkeypatch.setattr(cli, "_kernels_cached", lambda: False)
+    monkeypatch.setattr(cli, "_compile_notice_given", False)
+    with cli._working("first", every=0.01):
+        err = ""
+        while "first... " not in err:  # until the first periodic line (no time limit asserted)
+            err += capsys.readouterr().err
+    with cli._working("second"):
+        pass
+    err += capsys.readouterr().err
+    assert err.count("compiling kernels (first run only, ~1-2 min)...") == 1
+    assert "smmdesign: first...\n" in err and "smmdesign: second...\n" in err
+    assert re.search(r"smmdesign: first\.\.\. \d+ s", err)

@@ -1,11 +1,21 @@
-"""Command line: `smmdesign evaluate | inspect | render | view`."""
+"""Command line: `smmdesign evaluate | inspect | render | view`.
+
+Score a mounting design of the dual-arm pepper harvester on a task set, summarize any artifact
+of the study, picture a design or open its self-motion manifolds in an offline 3-D viewer.
+Every failure ends in a one-line message on stderr and exit status 2.
+"""
 
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
+import os
 import re
 import sys
+import tempfile
+import threading
+import time
 import warnings
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
@@ -16,7 +26,180 @@ import numpy as np
 
 from smmdesign.errors import SmmDesignError
 
-DESIGN_HELP = "the design's fields in the config's order, e.g. x,y,z,pitch_deg,camber_deg"
+DESIGN_HELP = ("the design's fields in the config's order, comma-separated, e.g. "
+               "x,y,z,pitch_deg,camber_deg [m, deg]; negative values are accepted "
+               "(--design -0.05,0.3,0.5,90,25 or --design=-0.05,...)")
+CONFIG_HELP = ("config YAML file(s); later files override earlier ones, deep-merged as by "
+               "snakemake --configfile (default: the paper's study)")
+# --output suffix -> format; JPEG through Pillow (a dependency of matplotlib) when installed
+IMAGE_FORMATS = {".png": "PNG", **({".jpg": "JPEG", ".jpeg": "JPEG"}
+                                   if importlib.util.find_spec("PIL") is not None else {})}
+HTML_SUFFIXES = {".html": "HTML", ".htm": "HTML"}
+HEARTBEAT_SECONDS = 15.0  # period of the "still working" lines on stderr [s]
+_compile_notice_given = False  # the kernel notice: once per process
+
+EXAMPLES = {
+    "evaluate": """examples:
+  smmdesign evaluate --design 0.3,0.2,0.5,90,25 --taskset results/tasks/heldout_00.h5
+  smmdesign evaluate --design=-0.05,0.3,0.5,90,25 --taskset results/tasks/train.h5 --json
+  smmdesign evaluate --design 0.3,0.2,0.5,90,25 --taskset results/panda/tasks/train.h5 \\
+      --config config/config.yaml config/panda.yaml""",
+    "inspect": """examples:
+  smmdesign inspect results/tasks/train.h5         # a task set: attributes and datasets
+  smmdesign inspect results/smm/MD/train.h5        # an SMM cache: samples, components, MD
+  smmdesign inspect results/designs/MD.json        # a design file""",
+    "render": """examples:
+  smmdesign render --design 0.3,0.2,0.5,90,25 --taskset results/tasks/train.h5 --output md.png
+  smmdesign render --design 0.3,0.2,0.5,90,25 --taskset results/tasks/train.h5 --output md.jpg
+
+The image format follows the suffix of --output: .png, or .jpg/.jpeg (JPEG).""",
+    "view": """examples:
+  smmdesign view --design 0.3,0.2,0.5,90,25 --taskset results/tasks/train.h5 --output md.html
+
+The HTML file is self-contained (plotly.js embedded): open it in any browser, offline.""",
+}
+
+
+class CliError(SmmDesignError):
+    """Bad command-line input (an option's value), reported before any work."""
+
+
+def _join_negative_designs(argv: Sequence[str]) -> list[str]:
+    """`--design -0.05,...` as `--design=-0.05,...`: argparse would read the value as an option."""
+    args, out, i = list(argv), [], 0
+    while i < len(args):
+        if args[i] == "--design" and i + 1 < len(args) and re.match(r"-[0-9.]", args[i + 1]):
+            out.append(f"--design={args[i + 1]}")
+            i += 2
+        else:
+            out.append(args[i])
+            i += 1
+    return out
+
+
+def _check_taskset(path: str) -> None:
+    """--taskset is an existing file (its content is checked when read)."""
+    if not Path(path).is_file():
+        state = "is a directory" if Path(path).is_dir() else "does not exist"
+        raise CliError(f"--taskset {path!r} {state}; expected a task-set HDF5 file (e.g. "
+                       "results/tasks/train.h5)")
+
+
+def _check_output(path: str, formats: dict[str, str]) -> str:
+    """--output checked before any work: a file name with a known suffix in a writable folder.
+
+    Returns:
+        The output format (e.g. "PNG").
+
+    Raises:
+        CliError: Naming the problem and what is allowed.
+    """
+    out = Path(path)
+    first = next(iter(formats))
+    if out.is_dir():
+        raise CliError(f"--output {path!r} is a directory; expected a file name, e.g. "
+                       f"{str(out / ('design' + first))!r}")
+    suffix = out.suffix.lower()
+    if suffix not in formats:
+        raise CliError(f"--output {path!r}: unknown file type {suffix or '(no suffix)'!r}; "
+                       f"expected one of {', '.join(formats)}")
+    folder = out.parent
+    if not folder.exists():
+        raise CliError(f"--output {path!r}: folder {str(folder)!r} does not exist (create it "
+                       "first)")
+    if not folder.is_dir():
+        raise CliError(f"--output {path!r}: {str(folder)!r} is not a folder")
+    try:  # a real write: permission bits alone miss read-only file systems (and root)
+        fd, probe = tempfile.mkstemp(dir=folder, prefix=".smmdesign-", suffix=".tmp")
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        raise CliError(f"--output {path!r}: cannot write into folder {str(folder)!r} "
+                       f"({exc.strerror or exc})") from None
+    if out.exists() and not os.access(out, os.W_OK):
+        raise CliError(f"--output {path!r} exists and is read-only")
+    return formats[suffix]
+
+
+def _replace_atomically(source: Path, output: Path, fmt: str) -> None:
+    """Write the PNG `source` to `output` in format `fmt` (PNG or JPEG) through a temporary file
+    in the output's folder, so that a failure leaves no partial file."""
+    fd, tmp = tempfile.mkstemp(dir=output.parent, prefix=f".{output.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        if fmt == "PNG":
+            Path(tmp).write_bytes(source.read_bytes())
+        else:
+            from PIL import Image
+
+            with Image.open(source) as image:
+                image.convert("RGB").save(tmp, format=fmt, quality=95)
+        os.replace(tmp, output)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def _kernels_cached() -> bool:
+    """Whether numba's on-disk cache holds every kernel module of the package (no compile)."""
+    tag = f"py{sys.version_info.major}{sys.version_info.minor}"
+    cache_dir = os.environ.get("NUMBA_CACHE_DIR")
+    package = Path(__file__).resolve().parent
+    for source in package.rglob("*.py"):
+        try:
+            if "cache=True" not in source.read_text(encoding="utf-8"):
+                continue
+        except OSError:
+            continue
+        folders = ([Path(cache_dir)] if cache_dir else []) + [source.parent / "__pycache__"]
+        if not any(next(f.rglob(f"{source.stem}.*.{tag}.nbi"), None) is not None
+                   for f in folders if f.is_dir()):
+            return False
+    return True
+
+
+@contextmanager
+def _working(what: str, every: float = HEARTBEAT_SECONDS) -> Iterator[None]:
+    """A line on stderr now and every `every` seconds while the block runs (and a notice when
+    the numba kernels are about to be compiled)."""
+    global _compile_notice_given
+    if not _compile_notice_given and not _kernels_cached():
+        print("smmdesign: compiling kernels (first run only, ~1-2 min)...", file=sys.stderr,
+              flush=True)
+    _compile_notice_given = True
+    print(f"smmdesign: {what}...", file=sys.stderr, flush=True)
+    start, done = time.perf_counter(), threading.Event()
+
+    def beat() -> None:
+        while not done.wait(every):
+            print(f"smmdesign: {what}... {time.perf_counter() - start:.0f} s", file=sys.stderr,
+                  flush=True)
+
+    thread = threading.Thread(target=beat, daemon=True)
+    thread.start()
+    try:
+        yield
+    finally:
+        done.set()
+        thread.join()
+
+
+@contextmanager
+def _log_to_stderr() -> Iterator[None]:
+    """The package's progress lines (the `smmdesign` logger, INFO) on stderr for the block."""
+    import logging
+
+    logger = logging.getLogger("smmdesign")
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(logging.Formatter("smmdesign: %(message)s"))
+    level = logger.level
+    logger.addHandler(handler)
+    logger.setLevel(logging.INFO)
+    try:
+        yield
+    finally:
+        logger.removeHandler(handler)
+        logger.setLevel(level)
 
 
 def _parse_design(text: str, fields: tuple[str, ...]) -> np.ndarray:
@@ -46,8 +229,9 @@ def _evaluate(args: argparse.Namespace) -> int:
                       f"[{space.lower.tolist()}, {space.upper.tolist()}]; evaluating it anyway",
                       stacklevel=1)
     P, C = read_targets(args.taskset)
-    ev = evaluate_design(st.robot.load(), rho, P, C, st.environment, st.smm,
-                         metric=st.task_metric, tools=st.robot.tools, parameterization=param)
+    with _working(f"scoring the design on {len(P)} pepper pairs of {args.taskset}"):
+        ev = evaluate_design(st.robot.load(), rho, P, C, st.environment, st.smm,
+                             metric=st.task_metric, tools=st.robot.tools, parameterization=param)
     out = {"success_rate": ev.success_rate, "md": ev.md, "m": ev.m, "n_targets": ev.n_targets,
            "shoulders_feasible": ev.shoulders_feasible}
     if args.json:
@@ -84,16 +268,22 @@ def _evaluated(args: argparse.Namespace) -> Iterator[tuple[Any, Path, Path, Path
         design, smm, summary = (Path(tmp) / n for n in ("design.json", "smm.h5", "summary.json"))
         write_design_json(design, "cli", rho, 0.0, 0, 0.0, st.design.parameterization,
                           note=f"smmdesign {args.command}")
-        evaluate(st.robot, st.environment, st.smm, st.task_metric, "cli", name, design,
-                 args.taskset, smm, summary)
+        with _working(f"tracing the design's self-motion manifolds on {args.taskset}"):
+            evaluate(st.robot, st.environment, st.smm, st.task_metric, "cli", name, design,
+                     args.taskset, smm, summary)
         yield st, design, smm, summary
 
 
 def _render(args: argparse.Namespace) -> int:
     from smmdesign.study import render
 
+    fmt = _check_output(args.output, IMAGE_FORMATS)
+    _check_taskset(args.taskset)
     with _evaluated(args) as (st, design, _, summary):
-        render(st.robot, st.environment, st.render, design, args.taskset, summary, args.output)
+        png = design.with_name("render.png")
+        with _working("rendering"):
+            render(st.robot, st.environment, st.render, design, args.taskset, summary, png)
+        _replace_atomically(png, Path(args.output), fmt)
     print(f"wrote {args.output}")
     return 0
 
@@ -101,48 +291,98 @@ def _render(args: argparse.Namespace) -> int:
 def _view(args: argparse.Namespace) -> int:
     from smmdesign.study import viewer
 
+    _check_output(args.output, HTML_SUFFIXES)
+    _check_taskset(args.taskset)
     with _evaluated(args) as (st, design, smm, _):
-        viewer(st.robot, st.environment, st.render, "design", design, smm, args.taskset,
-               args.output)
+        with _working("writing the viewer"):
+            viewer(st.robot, st.environment, st.render, "design", design, smm, args.taskset,
+                   args.output)
     print(f"wrote {args.output}")
     return 0
 
 
+def _version() -> str:
+    import smmdesign
+
+    return f"smmdesign {smmdesign.__version__}"
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of the `smmdesign` command."""
-    p = argparse.ArgumentParser(prog="smmdesign", description=__doc__)
-    sub = p.add_subparsers(dest="command", required=True)
-    e = sub.add_parser("evaluate", help="score a design on a task set (success rate, MD, M)")
+    fmt = argparse.RawDescriptionHelpFormatter
+    p = argparse.ArgumentParser(
+        prog="smmdesign", formatter_class=fmt, description=__doc__,
+        epilog="Run `smmdesign COMMAND --help` for a command's options and examples.\n"
+               "The study itself is a Snakemake workflow: snakemake --cores 2")
+    p.add_argument("--version", action="version", version=_version())
+    p.add_argument("--traceback", action="store_true",
+                   help="on an error, show the Python traceback instead of a one-line message")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    def command(name: str, summary: str, description: str) -> argparse.ArgumentParser:
+        return sub.add_parser(name, help=summary, description=description,
+                              epilog=EXAMPLES[name], formatter_class=fmt)
+
+    e = command("evaluate", "score a design on a task set (success rate, MD, M)",
+                "Score one mounting design on a task set as the study does: the success rate "
+                "(pepper pairs both arms reach), the manipulability density MD and M. Prints "
+                "one value per line, or JSON.")
     e.add_argument("--design", required=True, help=DESIGN_HELP)
     e.add_argument("--taskset", required=True, help="task-set HDF5 file")
-    e.add_argument("--config", default=None, help="config YAML (default: the paper's)")
+    e.add_argument("--config", nargs="+", action="extend", default=None, metavar="YAML",
+                   help=CONFIG_HELP)
     e.add_argument("--json", action="store_true", help="print JSON")
     e.set_defaults(func=_evaluate)
-    i = sub.add_parser("inspect", help="summarize an artifact (HDF5, JSON or CSV)")
-    i.add_argument("file")
+    i = command("inspect", "summarize an artifact (HDF5, JSON or CSV)",
+                "Summarize an artifact of the study: attributes and datasets of an HDF5 file "
+                "(task set, SMM cache, design cache, landscape), a design JSON or a CSV table. "
+                "Every dataset is read back, so a damaged file is reported, not summarized.")
+    i.add_argument("file", help="the artifact (.h5, .json or .csv)")
     i.set_defaults(func=_inspect)
-    r = sub.add_parser("render", help="PNG of a design reaching its best pepper pair")
+    r = command("render", "picture of a design reaching its best pepper pair",
+                "Score the design on the task set, then draw its two arms in the "
+                "configurations of its best pepper pair (three-quarter view, top-view inset).")
     r.add_argument("--design", required=True, help=DESIGN_HELP)
     r.add_argument("--taskset", required=True, help="task-set HDF5 file")
-    r.add_argument("--output", required=True, help="PNG path")
-    r.add_argument("--config", default=None, help="config YAML (default: the paper's)")
+    r.add_argument("--output", required=True,
+                   help=f"image file; its suffix sets the format ({', '.join(IMAGE_FORMATS)})")
+    r.add_argument("--config", nargs="+", action="extend", default=None, metavar="YAML",
+                   help=CONFIG_HELP)
     r.set_defaults(func=_render)
-    v = sub.add_parser("view", help="offline 3-D viewer (one HTML file) of a design's SMMs")
+    v = command("view", "offline 3-D viewer (one HTML file) of a design's SMMs",
+                "Score the design on the task set, then write a self-contained HTML page with "
+                "a 3-D view of both arms along their self-motion manifolds, pair by pair.")
     v.add_argument("--design", required=True, help=DESIGN_HELP)
     v.add_argument("--taskset", required=True, help="task-set HDF5 file")
-    v.add_argument("--output", required=True, help="HTML path")
-    v.add_argument("--config", default=None, help="config YAML (default: the paper's)")
+    v.add_argument("--output", required=True, help=f"HTML file ({', '.join(HTML_SUFFIXES)})")
+    v.add_argument("--config", nargs="+", action="extend", default=None, metavar="YAML",
+                   help=CONFIG_HELP)
     v.set_defaults(func=_view)
     return p
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point; returns the exit code (2 with a message for bad input)."""
-    args = build_parser().parse_args(argv)
+    """Entry point; returns the exit code (2 with a one-line message for any failure)."""
+    args = build_parser().parse_args(_join_negative_designs(sys.argv[1:] if argv is None
+                                                            else argv))
+    prefix = f"smmdesign {args.command}: error:"
     try:
-        return int(args.func(args))
-    except SmmDesignError as exc:
-        print(f"smmdesign {args.command}: error: {exc}", file=sys.stderr)
+        with _log_to_stderr():
+            return int(args.func(args))
+    except KeyboardInterrupt:
+        print(f"smmdesign {args.command}: interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:  # every failure: a message and status 2, not a traceback
+        if args.traceback:
+            raise
+        if isinstance(exc, SmmDesignError):
+            message = str(exc)
+        elif isinstance(exc, OSError):
+            message = f"{exc.strerror or exc}" + (f": {exc.filename!r}" if exc.filename else "")
+        else:
+            message = (f"unexpected {type(exc).__name__}: {exc} (rerun with --traceback to "
+                       "see where)")
+        print(f"{prefix} {message}", file=sys.stderr)
         return 2
 
 

@@ -13,7 +13,7 @@ import hashlib
 import json
 import math
 import os
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -209,25 +209,58 @@ def validate_config(cfg: dict[str, Any] | None,
     return cfg
 
 
-def load_config(path: str | Path | None = None) -> dict[str, Any]:
-    """Read a YAML config file (or nothing: all defaults), fill defaults and validate it.
+def deep_merge(base: Mapping[str, Any], override: Mapping[str, Any]) -> dict[str, Any]:
+    """A deep copy of `base` with `override` merged in (mappings recursively, else replaced):
+    how Snakemake combines several --configfile files."""
+    out = copy.deepcopy(dict(base))
+    for key, value in override.items():
+        if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
+            out[key] = deep_merge(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
 
-    Raises:
-        ConfigError: When the file is missing, not YAML or not valid.
-    """
-    if path is None:
-        return validate_config({})
+
+def _read_yaml(path: str | Path) -> dict[str, Any]:
+    """One config file's mapping (an empty file: {})."""
+    if Path(path).is_dir():
+        raise ConfigError(f"config file {str(path)!r} is a directory; expected a YAML file")
     try:
         with open(path) as fh:
             data = yaml.safe_load(fh)
     except OSError as exc:
-        raise ConfigError(f"config file {str(path)!r} cannot be read: {exc}") from exc
-    except yaml.YAMLError as exc:
+        raise ConfigError(f"config file {str(path)!r} cannot be read: "
+                          f"{exc.strerror or exc}") from exc
+    except (yaml.YAMLError, UnicodeDecodeError) as exc:
         raise ConfigError(f"config file {str(path)!r} is not valid YAML: {exc}") from exc
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"config file {str(path)!r}: got {type(data).__name__} {data!r}; "
+                          "expected a mapping")
+    return data
+
+
+def load_config(path: str | Path | Sequence[str | Path] | None = None) -> dict[str, Any]:
+    """Read YAML config files (or none: all defaults), fill defaults and validate.
+
+    Args:
+        path: One file, several (later files override earlier ones, deep-merged as Snakemake
+            merges several --configfile), or None.
+
+    Raises:
+        ConfigError: When a file is missing, not YAML or the merged config is not valid.
+    """
+    paths = [] if path is None else [path] if isinstance(path, str | Path) else list(path)
+    merged: dict[str, Any] = {}
+    for item in paths:
+        merged = deep_merge(merged, _read_yaml(item))
     try:
-        return validate_config(data)
+        return validate_config(merged)
     except ConfigError as exc:
-        raise ConfigError(f"{path}: {exc}") from None
+        if not paths:
+            raise
+        raise ConfigError(f"{', '.join(str(p) for p in paths)}: {exc}") from None
 
 
 def default_config() -> dict[str, Any]:

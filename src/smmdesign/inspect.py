@@ -45,30 +45,69 @@ def _smm_cache(f: h5py.File) -> list[str]:
     return lines
 
 
+_BLOCK_BYTES = 1 << 24  # datasets are read back in blocks of about this size
+_DAMAGE = (OSError, RuntimeError, KeyError, ValueError, TypeError, IndexError)  # h5py's errors
+
+
+def _read_back(f: h5py.File, path: Path) -> None:
+    """Read every dataset, in blocks: a damaged one fails here, not after a normal summary."""
+    size = max(path.stat().st_size, 1)
+
+    def visit(name: str, obj: Any) -> None:
+        if not isinstance(obj, h5py.Dataset):
+            return
+        try:
+            if obj.nbytes > 1000 * size:  # beyond any compression: a damaged dataspace
+                raise ArtifactError(f"declares {obj.nbytes} bytes in a file of {size}")
+            if obj.shape is None or obj.ndim == 0 or obj.shape[0] == 0:
+                obj[()]
+                return
+            rows = max(1, _BLOCK_BYTES * obj.shape[0] // max(obj.nbytes, 1))
+            for start in range(0, obj.shape[0], rows):
+                obj[start:start + rows]
+        except (*_DAMAGE, ArtifactError) as exc:
+            raise ArtifactError(f"{str(path)!r}: dataset /{name} cannot be read ({exc}); the "
+                                "file is damaged or was written incompletely") from exc
+
+    f.visititems(visit)
+
+
 def _hdf5(path: Path) -> str:
     try:
         f = h5py.File(path, "r")
     except OSError as exc:
         raise ArtifactError(f"{str(path)!r} is not a readable HDF5 file: {exc}") from exc
-    with f:
-        kind = f.attrs.get("kind", "unknown")
-        lines = [f"{path}: HDF5, kind {kind}", "attributes:"] + _attrs(f.attrs)
-        lines.append("datasets:")
+    try:
+        with f:
+            return _hdf5_summary(f, path)
+    except _DAMAGE as exc:
+        raise ArtifactError(f"{str(path)!r} is a damaged HDF5 file: {exc}") from exc
 
-        def visit(name: str, obj: Any) -> None:
-            if isinstance(obj, h5py.Dataset):
-                lines.append(f"  /{name}: {obj.shape} {obj.dtype}")
 
-        f.visititems(visit)
-        if kind == "smm_cache":
-            lines += ["summary:"] + _smm_cache(f)
-        if not bool(f.attrs.get("complete", False)):
-            lines.append("WARNING: the file is not marked complete (interrupted write?)")
+def _hdf5_summary(f: h5py.File, path: Path) -> str:
+    """The summary text of an open HDF5 artifact, after reading every dataset back."""
+    _read_back(f, path)
+    kind = f.attrs.get("kind", "unknown")
+    lines = [f"{path}: HDF5, kind {kind}", "attributes:"] + _attrs(f.attrs)
+    lines.append("datasets:")
+
+    def visit(name: str, obj: Any) -> None:
+        if isinstance(obj, h5py.Dataset):
+            lines.append(f"  /{name}: {obj.shape} {obj.dtype}")
+
+    f.visititems(visit)
+    if kind == "smm_cache":
+        lines += ["summary:"] + _smm_cache(f)
+    if not bool(f.attrs.get("complete", False)):
+        lines.append("WARNING: the file is not marked complete (interrupted write?)")
     return "\n".join(lines)
 
 
 def summarize(path: Path) -> str:
     """Summary text of an HDF5 (task set, SMM cache, design cache), JSON or CSV artifact."""
+    if path.is_dir():
+        raise ArtifactError(f"{str(path)!r} is a directory; expected an artifact file (.h5, "
+                            ".json or .csv)")
     if not path.is_file():
         raise ArtifactError(f"{str(path)!r} does not exist")
     if path.suffix in (".h5", ".hdf5"):
@@ -78,11 +117,17 @@ def summarize(path: Path) -> str:
             data = json.loads(path.read_text())
         except (json.JSONDecodeError, UnicodeDecodeError) as exc:
             raise ArtifactError(f"{str(path)!r} is not valid JSON: {exc}") from exc
+        if not isinstance(data, dict):
+            raise ArtifactError(f"{str(path)!r}: JSON {type(data).__name__}; expected an object "
+                                "(a design file)")
         brief = {k: v for k, v in data.items() if not isinstance(v, list) or len(v) <= 8}
         return f"{path}: JSON\n" + json.dumps(brief, indent=2, sort_keys=True)
     if path.suffix == ".csv":
         import pandas as pd
 
-        frame = pd.read_csv(path)
+        try:
+            frame = pd.read_csv(path)
+        except (ValueError, UnicodeDecodeError) as exc:  # pandas' ParserError, EmptyDataError
+            raise ArtifactError(f"{str(path)!r} is not a readable CSV table: {exc}") from exc
         return f"{path}: CSV, {len(frame)} rows\n" + frame.to_string(max_rows=60)
     raise ArtifactError(f"{str(path)!r}: unknown artifact type (expected .h5, .json or .csv)")

@@ -1,13 +1,15 @@
-"""Assumption variants: named partial config overrides applied to a validated study config."""
+"""Assumption variants: named partial config overrides applied to a validated study config.
+
+`deep_merge` (config.py) is re-exported here for the workflow and older callers.
+"""
 
 from __future__ import annotations
 
-import copy
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from smmdesign.config import validate_config
+from smmdesign.config import deep_merge, validate_config
 from smmdesign.errors import ConfigError
 
 
@@ -31,17 +33,6 @@ class Variant:
         if not isinstance(self.override, Mapping):
             raise ConfigError(f"fidelity.variants[{self.name}].override must be a mapping, got "
                               f"{self.override!r}")
-
-
-def deep_merge(base: Mapping[str, Any], override: Mapping[str, Any]) -> dict[str, Any]:
-    """A deep copy of `base` with `override` merged in (mappings recursively, else replaced)."""
-    out = copy.deepcopy(dict(base))
-    for key, value in override.items():
-        if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
-            out[key] = deep_merge(out[key], value)
-        else:
-            out[key] = copy.deepcopy(value)
-    return out
 
 
 def apply_variant(config: Mapping[str, Any], override: Mapping[str, Any],
