@@ -291,3 +291,22 @@ def test_baseline_settings_from_config():
     assert settings.controller.error == "l1_rpy" and settings.budget.value == 60.0
     with pytest.raises(ConfigError, match="baseline.controller"):
         BaselineSettings.from_config({"controller": {"gian": 1.0}})
+
+
+@pytest.mark.parametrize(("threads", "budget"), [(1, None), (2, None), (1, 30), (2, 30)])
+def test_on_restart_reports_each_restart_without_changing_the_result(threads, budget):
+    """Progress reports: every restart once, with its own evaluations; the result unchanged."""
+    from smmdesign.optimize.budget import BaselineBudget
+
+    lower, upper = np.zeros(3), np.ones(3)
+    kw = {"restarts": 3, "seed": 5, "max_evals_per_restart": 12, "threads": threads,
+          "budget": None if budget is None else BaselineBudget("evaluations", budget)}
+    reports: list[tuple[int, list]] = []
+    plain = baseline_search(_bumpy, lower, upper, **kw)
+    seen = baseline_search(_bumpy, lower, upper, **kw,
+                           on_restart=lambda r, run: reports.append((r, run)))
+    assert seen.history == plain.history
+    restarts = sorted({h["restart"] for h in plain.history})
+    assert sorted(r for r, _ in reports) == restarts
+    for r, run in reports:
+        assert [e["rho"] for e in run] == [h["rho"] for h in plain.history if h["restart"] == r]

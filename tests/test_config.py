@@ -200,3 +200,48 @@ def test_missing_and_broken_files(tmp_path: Path) -> None:
     bad.write_text("- 1\n- 2\n")
     with pytest.raises(ConfigError, match="expected a mapping"):
         load_config(bad)
+
+
+def _random_tree(rng, depth: int = 0):
+    """A random nested mapping of small keys, with scalars, lists, None and sub-mappings."""
+    out = {}
+    for _ in range(int(rng.integers(0, 5))):
+        key = str(rng.choice(list("abcde")))
+        kind = int(rng.integers(0, 5 if depth < 3 else 4))
+        out[key] = [int(rng.integers(9)), None, [int(v) for v in rng.integers(0, 9, 2)],
+                    f"s{int(rng.integers(9))}", None][kind] if kind < 4 else _random_tree(
+                        rng, depth + 1)
+    return out
+
+
+def test_deep_merge_is_snakemakes_configfile_merge() -> None:
+    """Against snakemake.utils.update_config (how several --configfile combine), 500 cases."""
+    import copy
+
+    import numpy as np
+    from snakemake.utils import update_config
+
+    from smmdesign.config import deep_merge
+
+    rng = np.random.default_rng(3)
+    for _ in range(500):
+        base, override = _random_tree(rng), _random_tree(rng)
+        expected = copy.deepcopy(base)
+        update_config(expected, copy.deepcopy(override))
+        before = copy.deepcopy(base)
+        assert deep_merge(base, override) == expected, (base, override)
+        assert base == before  # not modified
+
+
+def test_load_config_merges_several_files_in_order(tmp_path: Path) -> None:
+    a, b, empty = tmp_path / "a.yaml", tmp_path / "b.yaml", tmp_path / "empty.yaml"
+    a.write_text("smm: {step_deg: 2.0, max_gap_rad: 0.1}\ntasks: {n_pairs: 5}\n")
+    b.write_text("smm: {step_deg: 3.0}\nresults: /scratch/me/study\n")
+    empty.write_text("")
+    cfg = load_config([a, empty, b])
+    assert cfg["smm"]["step_deg"] == 3.0 and cfg["smm"]["max_gap_rad"] == 0.1
+    assert cfg["tasks"]["n_pairs"] == 5 and cfg["results"] == "/scratch/me/study"
+    assert load_config([b, a])["smm"]["step_deg"] == 2.0
+    assert load_config(a) == load_config([a])
+    with pytest.raises(ConfigError, match="is a directory"):
+        load_config([a, tmp_path])

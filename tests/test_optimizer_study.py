@@ -107,3 +107,20 @@ def test_equal_time_baseline_gets_the_pso_runs_time(tmp_path: Path) -> None:
     design = read_design_json(tmp_path / "B-t.json")
     assert design["method"] == "B-t" and design["budget_kind"] == "seconds"
     assert design["budget_value"] == 0.5 and design["evaluations"] >= 1
+
+
+def test_sweep_shard_reports_each_design() -> None:
+    import numpy as np
+
+    from smmdesign.optimize.landscape import sweep_shard
+
+    designs = np.random.default_rng(0).random((5, 5))
+
+    def score(rho):
+        return {"success_rate": 1.0, "md": float(rho[0]), "m": float(rho[1]),
+                "shoulders_feasible": True}
+
+    calls: list[tuple[int, int]] = []
+    values = sweep_shard(score, designs, on_design=lambda done, total: calls.append((done, total)))
+    assert calls == [(k, 5) for k in range(1, 6)]
+    np.testing.assert_array_equal(values["md"], designs[:, 0])

@@ -210,12 +210,15 @@ def validate_config(cfg: dict[str, Any] | None,
 
 
 def deep_merge(base: Mapping[str, Any], override: Mapping[str, Any]) -> dict[str, Any]:
-    """A deep copy of `base` with `override` merged in (mappings recursively, else replaced):
-    how Snakemake combines several --configfile files."""
+    """A deep copy of `base` with `override` merged in (mappings recursively, else replaced),
+    exactly as Snakemake combines several --configfile files (snakemake.utils.update_config),
+    down to its one quirk: an empty mapping leaves a non-mapping value as it is."""
     out = copy.deepcopy(dict(base))
     for key, value in override.items():
         if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
             out[key] = deep_merge(out[key], value)
+        elif isinstance(value, Mapping) and key in out and not value:
+            continue
         else:
             out[key] = copy.deepcopy(value)
     return out

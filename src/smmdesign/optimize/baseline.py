@@ -233,7 +233,9 @@ def _run_restart(score_fn: Callable[[np.ndarray], float], lower: np.ndarray,
 def baseline_search(score_fn: Callable[[np.ndarray], float], lower: np.ndarray,
                     upper: np.ndarray, restarts: int = 20, seed: int = 0,
                     max_evals_per_restart: int = 15, method: str = "Powell",
-                    threads: int = 1, budget: BaselineBudget | None = None) -> BaselineResult:
+                    threads: int = 1, budget: BaselineBudget | None = None,
+                    on_restart: Callable[[int, list[dict[str, Any]]], None] | None = None
+                    ) -> BaselineResult:
     """Maximise a design score with a bounded local optimizer from random restarts.
 
     Each restart draws its initial design uniformly within the bounds (seeded Generator, all
@@ -255,6 +257,8 @@ def baseline_search(score_fn: Callable[[np.ndarray], float], lower: np.ndarray,
             max_evals_per_restart. Otherwise restarts continue with further initial designs
             from the same stream until the budget is spent (an evaluation budget gives the same
             result for any `threads`; a time budget depends on the machine).
+        on_restart: Called in this process as each restart ends, with its index and its
+            evaluations (progress reports; the result does not depend on it).
 
     Returns:
         The best design, its score, the evaluation count and the full history.
@@ -265,7 +269,7 @@ def baseline_search(score_fn: Callable[[np.ndarray], float], lower: np.ndarray,
     rng = np.random.default_rng(seed)
     if budget is not None and not budget.is_default:
         runs = _budgeted_runs(score_fn, lower, upper, rng, max_evals_per_restart, method,
-                              threads, budget, restarts)
+                              threads, budget, restarts, on_restart)
         return _best_of(runs, lower, upper)
     starts = [rng.random(lower.size) for _ in range(restarts)]
     args = [(score_fn, lower, upper, u0, max_evals_per_restart, method, r)
@@ -276,15 +280,24 @@ def baseline_search(score_fn: Callable[[np.ndarray], float], lower: np.ndarray,
 
         with ProcessPoolExecutor(max_workers=min(threads, restarts),
                                  mp_context=multiprocessing.get_context("spawn")) as pool:
-            runs = list(pool.map(_run_restart, *zip(*args, strict=True)))
+            runs = []
+            for run in pool.map(_run_restart, *zip(*args, strict=True)):
+                runs.append(run)
+                if on_restart is not None:
+                    on_restart(len(runs) - 1, run)
     else:
-        runs = [_run_restart(*a) for a in args]
+        runs = []
+        for a in args:
+            runs.append(_run_restart(*a))
+            if on_restart is not None:
+                on_restart(len(runs) - 1, runs[-1])
     return _best_of(runs, lower, upper)
 
 
 def _budgeted_runs(score_fn: Callable[[np.ndarray], float], lower: np.ndarray,
                    upper: np.ndarray, rng: np.random.Generator, per_restart: int, method: str,
-                   threads: int, budget: BaselineBudget, restarts: int
+                   threads: int, budget: BaselineBudget, restarts: int,
+                   on_restart: Callable[[int, list[dict[str, Any]]], None] | None = None
                    ) -> list[list[dict[str, Any]]]:
     """Restarts from the seeded stream until the budget is spent, in restart order."""
     seconds = budget.deadline_seconds()
@@ -312,6 +325,8 @@ def _budgeted_runs(score_fn: Callable[[np.ndarray], float], lower: np.ndarray,
         r = 0
         while (args := next_args(r)) is not None:
             runs[r] = _run_restart(*args)
+            if on_restart is not None:
+                on_restart(r, runs[r])
             r += 1
         return [runs[k] for k in sorted(runs)]
     import multiprocessing
@@ -333,7 +348,10 @@ def _budgeted_runs(score_fn: Callable[[np.ndarray], float], lower: np.ndarray,
                 break
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for fut in done:
-                runs[pending.pop(fut)] = fut.result()
+                k = pending.pop(fut)
+                runs[k] = fut.result()
+                if on_restart is not None:
+                    on_restart(k, runs[k])
     return [runs[k] for k in sorted(runs)]
 
 

@@ -112,10 +112,12 @@ class LandscapeSettings:
 
 
 def sweep_shard(score: Callable[[np.ndarray], Mapping[str, float]],
-                designs: np.ndarray) -> dict[str, np.ndarray]:
+                designs: np.ndarray,
+                on_design: Callable[[int, int], None] | None = None) -> dict[str, np.ndarray]:
     """Score every design (n, d) -> COLUMNS and shoulders_feasible, one row per design.
 
-    `score(rho)` returns success_rate, md, m and shoulders_feasible (a DesignObjective does).
+    `score(rho)` returns success_rate, md, m and shoulders_feasible (a DesignObjective does);
+    `on_design(done, total)`, when given, is called after each design (progress reports).
     """
     from smmdesign.optimize.objective import objective_of
 
@@ -127,6 +129,8 @@ def sweep_shard(score: Callable[[np.ndarray], Mapping[str, float]],
         for name in COLUMNS:
             out[name][i] = float(record[name])
         ok[i] = bool(record["shoulders_feasible"])
+        if on_design is not None:
+            on_design(i + 1, len(designs))
     return {**out, "shoulders_feasible": ok}
 
 

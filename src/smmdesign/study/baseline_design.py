@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from typing import Any
 
 from smmdesign.design import DesignSettings, read_design_json, write_design_json
 from smmdesign.environment import Environment
@@ -13,7 +14,7 @@ from smmdesign.optimize.baseline_settings import BaselineSettings
 from smmdesign.optimize.budget import BaselineBudget
 from smmdesign.robot.settings import RobotSettings
 from smmdesign.study.common import PathLike, read_targets
-from smmdesign.study.rule_log import log
+from smmdesign.study.rule_log import PROGRESS_SECONDS, log
 
 
 def baseline(robot: RobotSettings, environment: Environment, design_settings: DesignSettings,
@@ -38,11 +39,26 @@ def baseline(robot: RobotSettings, environment: Environment, design_settings: De
     param = design_settings.parameterization
     lower, upper = design_settings.space.bounds
     start = time.perf_counter()
+    state: dict[str, float] = {"restarts": 0, "evaluations": 0, "best": float("-inf")}
+    last = [start]
+
+    def on_restart(restart: int, run: list[dict[str, Any]]) -> None:
+        state["restarts"] += 1
+        state["evaluations"] += len(run)
+        state["best"] = max([state["best"], *(e["score"] for e in run)])
+        now = time.perf_counter()
+        if now - last[0] >= PROGRESS_SECONDS:
+            last[0] = now
+            log.info("baseline %s: %d restarts done, %d evaluations, best MMC score %.6g, "
+                     "%.0f s", method, state["restarts"], state["evaluations"], state["best"],
+                     now - start)
+
     result = baseline_search(MMCObjective(robot, environment, settings.controller, P, C,
                                           task_metric.assignment, param),
                              lower, upper, restarts=settings.restarts, seed=settings.seed,
                              max_evals_per_restart=settings.max_evals_per_restart,
-                             method=settings.method, threads=threads, budget=budget)
+                             method=settings.method, threads=threads, budget=budget,
+                             on_restart=on_restart)
     seconds = time.perf_counter() - start
     final = mmc_design_score(robot.load(), result.rho, P, C, environment, settings.controller,
                              assignment=task_metric.assignment, parameterization=param)

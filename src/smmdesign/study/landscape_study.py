@@ -23,7 +23,7 @@ from smmdesign.optimize.objective import DesignObjective, objective_of, scoring_
 from smmdesign.plots.study import plot_landscape_slices
 from smmdesign.robot.settings import RobotSettings
 from smmdesign.study.common import PathLike, array_hash, read_targets
-from smmdesign.study.rule_log import log
+from smmdesign.study.rule_log import log, progress
 
 OBJECTIVES = {"MD": "md", "M": "m", "SR-MD": "sr_md"}  # optimizer metric -> landscape column
 
@@ -38,7 +38,8 @@ def landscape_shard(robot: RobotSettings, environment: Environment, smm: SmmSett
     settings = settings.resolved(param.default_landscape_step)
     designs = settings.shard_designs(space, shard)
     objective = DesignObjective(robot, environment, smm, "MD", P, C, task_metric, param)
-    values = sweep_shard(objective, designs)
+    report = progress(f"landscape shard {shard}/{settings.shards}", len(designs))
+    values = sweep_shard(objective, designs, on_design=lambda done, _: report(done))
     meta = {"targets": array_hash(P, C), "smm": to_plain(smm),
             "environment": to_plain(environment), "task_metric": to_plain(task_metric),
             "parameterization": param.name, "code": scoring_code_hash(),
