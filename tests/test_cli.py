@@ -216,10 +216,13 @@ def test_render_writes_jpeg_for_a_jpg_suffix(taskset, coarse_config, tmp_path, c
     assert not [p for p in tmp_path.iterdir() if p.suffix == ".tmp"]  # no temporary left
 
 
-def test_missing_or_directory_taskset(tmp_path, no_work, capsys):
+@pytest.mark.parametrize("command", ["evaluate", "render", "view"])
+def test_missing_or_directory_taskset(command, tmp_path, no_work, capsys):
+    output = [] if command == "evaluate" else [
+        "--output", str(tmp_path / ("v.html" if command == "view" else "r.png"))]
     for taskset, message in ((tmp_path, "is a directory"), (tmp_path / "x.h5", "does not exist")):
-        assert main(["view", "--design", "0.3,0.2,0.5,90,25", "--taskset", str(taskset),
-                     "--output", str(tmp_path / "v.html")]) == 2
+        assert main([command, "--design", "0.3,0.2,0.5,90,25", "--taskset", str(taskset),
+                     *output]) == 2
         assert f"--taskset {str(taskset)!r} {message}" in capsys.readouterr().err
 
 

@@ -228,6 +228,7 @@ def _evaluate(args: argparse.Namespace) -> int:
         warnings.warn(f"design {rho.tolist()} lies outside the configured search space "
                       f"[{space.lower.tolist()}, {space.upper.tolist()}]; evaluating it anyway",
                       stacklevel=1)
+    _check_taskset(args.taskset)
     P, C = read_targets(args.taskset)
     with _working(f"scoring the design on {len(P)} pepper pairs of {args.taskset}"):
         ev = evaluate_design(st.robot.load(), rho, P, C, st.environment, st.smm,
@@ -253,8 +254,6 @@ def _inspect(args: argparse.Namespace) -> int:
 def _evaluated(args: argparse.Namespace) -> Iterator[tuple[Any, Path, Path, Path]]:
     """The design of --design scored on --taskset in a temporary folder, as the smm rule does:
     (settings, design JSON, SMM cache, summary JSON)."""
-    import tempfile
-
     from smmdesign.config import load_config
     from smmdesign.design import write_design_json
     from smmdesign.study import evaluate
