@@ -508,7 +508,8 @@ def test_logged_echoes_log_lines_to_the_console_and_progress_is_paced(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     from smmdesign.study.rule_log import log, logged, progress
 
-    with logged(tmp_path / "MD.log"):
+    (tmp_path / "logs" / "optimize").mkdir(parents=True)
+    with logged(tmp_path / "logs" / "optimize" / "MD.log"):
         log.info("iteration 1: best 0.5")
         report = progress("landscape shard 0/2", 4, every=0.0)
         for done in range(1, 5):
@@ -516,9 +517,9 @@ def test_logged_echoes_log_lines_to_the_console_and_progress_is_paced(
         quiet = progress("baseline B", 4, every=1e9)  # the period never elapses
         for done in range(1, 5):
             quiet(done)
-    text = (tmp_path / "MD.log").read_text()
+    text = (tmp_path / "logs" / "optimize" / "MD.log").read_text()
     console = capsys.readouterr().err
-    assert "iteration 1: best 0.5" in text and "[MD] iteration 1: best 0.5" in console
+    assert "iteration 1: best 0.5" in text and "[optimize/MD] iteration 1: best 0.5" in console
     lines = [ln for ln in text.splitlines() if "landscape shard 0/2: " in ln]
     assert [ln.split("landscape shard 0/2: ")[1].split(" (")[0] for ln in lines] == [
         "1/4", "2/4", "3/4"]  # not the last: the rule's own line follows

@@ -35,6 +35,16 @@ def progress(what: str, total: int, every: float = PROGRESS_SECONDS
     return report
 
 
+def _label(path: str | Path) -> str:
+    """The rule a log belongs to: its path below the results' logs/ folder, without suffix."""
+    parts = Path(path).with_suffix("").parts
+    if "logs" in parts:
+        below = parts[len(parts) - parts[::-1].index("logs"):]
+        if below:
+            return "/".join(below)
+    return Path(path).stem
+
+
 @contextmanager
 def logged(path: str | Path) -> Iterator[None]:
     """Send stderr and the `smmdesign` logger to `path` (a rule's log:) for the block; the
@@ -45,7 +55,7 @@ def logged(path: str | Path) -> Iterator[None]:
         handler = logging.StreamHandler(fh)
         handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
         console = logging.StreamHandler(old)
-        console.setFormatter(logging.Formatter(f"%(asctime)s [{Path(path).stem}] %(message)s",
+        console.setFormatter(logging.Formatter(f"%(asctime)s [{_label(path)}] %(message)s",
                                                "%H:%M:%S"))
         log.addHandler(handler)
         log.addHandler(console)
