@@ -72,6 +72,16 @@ def test_inspect_summarizes_artifacts(taskset, tmp_path, capsys):
     assert main(["inspect", str(missing)]) == 2
 
 
+def test_output_into_a_closed_pipe_is_quiet():
+    """`smmdesign inspect x.h5 | head -1`: once the reader has gone (BrokenPipeError on
+    stdout), no error message and status 0."""
+    script = ("import sys, smmdesign.inspect as i, smmdesign.cli as c\n"
+              "def gone(path):\n    raise BrokenPipeError(32, 'Broken pipe')\n"
+              "i.summarize = gone\nsys.exit(c.main(['inspect', 'x.h5']))\n")
+    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert proc.returncode == 0 and "error" not in proc.stderr, proc.stderr
+
+
 def test_console_script_exit_code(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "smmdesign.cli", "inspect",
                            str(tmp_path / "nothing.h5")], capture_output=True, text=True)
