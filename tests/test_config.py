@@ -17,6 +17,7 @@ from smmdesign.config import (
 )
 from smmdesign.design import DesignSettings
 from smmdesign.errors import ConfigError
+from smmdesign.robot.registry import packaged_file
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -140,6 +141,22 @@ BAD = [
     ({"baseline": {"controller": {"safety": 1.0}}}, "'baseline.controller.safety': 1.0"),
     ({"baseline": {"method": "BFGS"}}, "'baseline.method': got 'BFGS'"),
     ({"render": {"width": 8}}, "'render.width': got 8; expected a value >= 16"),
+    ({"tasks": {"region": {"z_min": 0.6, "z_max": 0.2}}},
+     "'tasks.region': tasks.region.z_min 0.6 must be below z_max 0.2 [m]"),
+    ({"tasks": {"region": {"z_min": 0.3, "z_max": 0.3}}}, "must be below z_max 0.3"),
+    ({"tasks": {"region": {"z_min": 0.5}}}, "does not meet the ridge, whose height is 0.4 m"),
+    ({"tasks": {"region": {"z_min": 0.7}}, "environment": {"ridge": {"height_is": "full_axis"}}},
+     "does not meet the ridge, whose height is 0.4 m"),
+    ({"tasks": {"region": {"z_min": 0.3, "z_max": 0.300001, "shell_depth": 1e-9}}},
+     "holds no point of the ridge"),
+    ({"results": ""}, "'results': got ''; expected a string of at least 1 character(s)"),
+    ({"results": "."}, "'results': got '.'; expected a folder of its own"),
+    ({"results": "a/.."}, "'results': got 'a/..'; expected a folder of its own"),
+    ({"results": "/"}, "'results': got '/'; expected a folder of its own"),
+    ({"results": "~/study"}, "~ is not expanded"),
+    ({"results": "results/{metric}"}, "expected a folder without braces"),
+    ({"results": "results\nx"}, "without control characters"),
+    ({"results": 3}, "'results': got 3; expected a value of type string"),
 ]
 
 
@@ -148,6 +165,22 @@ def test_bad_config_is_refused(cfg: dict, message: str) -> None:
     with pytest.raises(ConfigError) as info:
         validate_config(cfg)
     assert message in str(info.value)
+
+
+@pytest.mark.parametrize("folder", ["results", "results/panda", "./out/", "../elsewhere",
+                                    "/scratch/me/study", "/tmp/with space/study", "results-2"])
+def test_results_folder_relative_or_absolute(folder: str) -> None:
+    assert validate_config({"results": folder})["results"] == folder
+
+
+def test_default_tools_on_another_arm_are_refused_at_validation(tmp_path: Path) -> None:
+    """The xArm tool models on another arm: refused by validate_config, not first by a job."""
+    urdf = tmp_path / "arm.urdf"
+    urdf.write_bytes(packaged_file("xarm7.urdf").read_bytes())
+    for robot in ({"urdf": str(urdf)}, {"name": "panda"}):
+        with pytest.raises(ConfigError, match=r"'robot.tools.pepper'.*set robot.tools to null"):
+            validate_config({"robot": robot})
+        assert validate_config({"robot": {**robot, "tools": None}})["robot"]["tools"] is None
 
 
 def test_non_urdf_file_is_refused(tmp_path: Path) -> None:
@@ -167,3 +200,48 @@ def test_missing_and_broken_files(tmp_path: Path) -> None:
     bad.write_text("- 1\n- 2\n")
     with pytest.raises(ConfigError, match="expected a mapping"):
         load_config(bad)
+
+
+def _random_tree(rng, depth: int = 0):
+    """A random nested mapping of small keys, with scalars, lists, None and sub-mappings."""
+    out = {}
+    for _ in range(int(rng.integers(0, 5))):
+        key = str(rng.choice(list("abcde")))
+        kind = int(rng.integers(0, 5 if depth < 3 else 4))
+        out[key] = [int(rng.integers(9)), None, [int(v) for v in rng.integers(0, 9, 2)],
+                    f"s{int(rng.integers(9))}", None][kind] if kind < 4 else _random_tree(
+                        rng, depth + 1)
+    return out
+
+
+def test_deep_merge_is_snakemakes_configfile_merge() -> None:
+    """Against snakemake.utils.update_config (how several --configfile combine), 500 cases."""
+    import copy
+
+    import numpy as np
+    from snakemake.utils import update_config
+
+    from smmdesign.config import deep_merge
+
+    rng = np.random.default_rng(3)
+    for _ in range(500):
+        base, override = _random_tree(rng), _random_tree(rng)
+        expected = copy.deepcopy(base)
+        update_config(expected, copy.deepcopy(override))
+        before = copy.deepcopy(base)
+        assert deep_merge(base, override) == expected, (base, override)
+        assert base == before  # not modified
+
+
+def test_load_config_merges_several_files_in_order(tmp_path: Path) -> None:
+    a, b, empty = tmp_path / "a.yaml", tmp_path / "b.yaml", tmp_path / "empty.yaml"
+    a.write_text("smm: {step_deg: 2.0, max_gap_rad: 0.1}\ntasks: {n_pairs: 5}\n")
+    b.write_text("smm: {step_deg: 3.0}\nresults: /scratch/me/study\n")
+    empty.write_text("")
+    cfg = load_config([a, empty, b])
+    assert cfg["smm"]["step_deg"] == 3.0 and cfg["smm"]["max_gap_rad"] == 0.1
+    assert cfg["tasks"]["n_pairs"] == 5 and cfg["results"] == "/scratch/me/study"
+    assert load_config([b, a])["smm"]["step_deg"] == 2.0
+    assert load_config(a) == load_config([a])
+    with pytest.raises(ConfigError, match="is a directory"):
+        load_config([a, tmp_path])

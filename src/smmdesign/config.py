@@ -12,17 +12,23 @@ import copy
 import hashlib
 import json
 import math
-from collections.abc import Iterator, Mapping
+import os
+from collections.abc import Iterator, Mapping, Sequence
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
 import jsonschema
+import numpy as np
 import yaml
 from jsonschema import Draft202012Validator, validators
 
 from smmdesign.design.settings import DesignSettings
+from smmdesign.environment.environment import from_config as environment_from_config
 from smmdesign.errors import ConfigError
+from smmdesign.robot.settings import RobotSettings
+from smmdesign.robot.urdf_check import urdf_problems
+from smmdesign.task.settings import TaskSettings
 
 
 def schema_path() -> Path:
@@ -71,6 +77,7 @@ def _describe(error: jsonschema.ValidationError) -> str:
         "type": f"a value of type {bound}",
         "enum": f"one of {bound}",
         "const": f"{bound!r}",
+        "minLength": f"a string of at least {bound} character(s)",
         "minItems": f"at least {bound} items",
         "maxItems": f"at most {bound} items",
         "uniqueItems": "items without repetition",
@@ -100,9 +107,49 @@ def _schema_errors(cfg: dict[str, Any], schema: dict[str, Any]) -> list[str]:
     return out
 
 
+def _results_errors(value: str) -> list[str]:
+    """The results folder: relative or absolute, but a folder of its own that Snakemake can
+    name (no wildcard braces, no control characters, no unexpanded ~)."""
+    field = "config field 'results'"
+    if any(ord(ch) < 32 for ch in value):
+        return [f"{field}: got {value!r}; expected a folder name without control characters "
+                "(newlines, tabs)"]
+    if "{" in value or "}" in value:
+        return [f"{field}: got {value!r}; expected a folder without braces (Snakemake reads "
+                "{...} as a wildcard)"]
+    if value.startswith("~"):
+        return [f"{field}: got {value!r}; expected a relative or absolute path (~ is not "
+                "expanded: write the absolute path, e.g. /home/me/study)"]
+    if os.path.normpath(value) in (".", "/", "//"):
+        return [f"{field}: got {value!r}; expected a folder of its own (relative to the "
+                "working directory, e.g. results/mystudy, or absolute, e.g. /scratch/me/study), "
+                "not the working directory or the file system's root"]
+    return []
+
+
+def _region_errors(cfg: dict[str, Any]) -> list[str]:
+    """`tasks.region` as the task jobs read it: bounds in order and a non-empty region of the
+    configured ridge (estimated on 100,000 uniform candidates of its bounding box)."""
+    try:
+        region = TaskSettings.from_config(cfg["tasks"]).region
+        ridge = environment_from_config(cfg["environment"]).ridge
+        if region.is_volume:
+            return []
+        lower, upper = region.bounding_box(ridge)
+    except ConfigError as exc:
+        return [f"config field 'tasks.region': {exc}"]
+    rng = np.random.default_rng(0)
+    local = lower + rng.random((100_000, 3)) * (upper - lower)
+    if not region.contains_local(ridge, local).any():
+        return [f"config field 'tasks.region': {region} holds no point of the ridge "
+                f"(height {ridge.height} m, width {ridge.width} m); expected a wider band or "
+                "shell"]
+    return []
+
+
 def _semantic_errors(cfg: dict[str, Any]) -> list[str]:
     """Checks a JSON schema cannot express: grid ranges, files, cross-field limits."""
-    out: list[str] = []
+    out: list[str] = _results_errors(cfg["results"])
     try:
         DesignSettings.from_config(cfg["design"])
     except ConfigError as exc:
@@ -113,19 +160,17 @@ def _semantic_errors(cfg: dict[str, Any]) -> list[str]:
             out.append(f"config field {key!r}: got {vec!r}; expected a finite 3-vector [m]")
     urdf = cfg["robot"]["urdf"]
     if urdf is not None:
-        path = Path(urdf)
-        if not path.is_file():
+        if not Path(urdf).is_file():
             out.append(f"config field 'robot.urdf': {urdf!r} is not a readable file; expected "
                        "the path of a URDF file or null for the packaged arm robot.name")
         else:
-            try:
-                head = path.read_bytes()
-            except OSError as exc:
-                out.append(f"config field 'robot.urdf': cannot read {urdf!r} ({exc})")
-            else:
-                if b"<robot" not in head:
-                    out.append(f"config field 'robot.urdf': {urdf!r} is not a URDF (no <robot> "
-                               "element); expected a URDF file or null")
+            out += [f"config field 'robot.urdf': {urdf!r} {problem}"
+                    for problem in urdf_problems(urdf)]
+    try:  # what the jobs' robot settings refuse, e.g. the xArm tools on another arm
+        RobotSettings.from_config(cfg["robot"])
+    except ConfigError as exc:
+        out.append(str(exc))
+    out += _region_errors(cfg)
     ctrl = cfg["baseline"]["controller"]
     if not ctrl["safety"] < ctrl["influence"]:
         out.append(f"config field 'baseline.controller.safety': {ctrl['safety']} is not below "
@@ -164,25 +209,61 @@ def validate_config(cfg: dict[str, Any] | None,
     return cfg
 
 
-def load_config(path: str | Path | None = None) -> dict[str, Any]:
-    """Read a YAML config file (or nothing: all defaults), fill defaults and validate it.
+def deep_merge(base: Mapping[str, Any], override: Mapping[str, Any]) -> dict[str, Any]:
+    """A deep copy of `base` with `override` merged in (mappings recursively, else replaced),
+    exactly as Snakemake combines several --configfile files (snakemake.utils.update_config),
+    down to its one quirk: an empty mapping leaves a non-mapping value as it is."""
+    out = copy.deepcopy(dict(base))
+    for key, value in override.items():
+        if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
+            out[key] = deep_merge(out[key], value)
+        elif isinstance(value, Mapping) and key in out and not value:
+            continue
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
 
-    Raises:
-        ConfigError: When the file is missing, not YAML or not valid.
-    """
-    if path is None:
-        return validate_config({})
+
+def _read_yaml(path: str | Path) -> dict[str, Any]:
+    """One config file's mapping (an empty file: {})."""
+    if Path(path).is_dir():
+        raise ConfigError(f"config file {str(path)!r} is a directory; expected a YAML file")
     try:
         with open(path) as fh:
             data = yaml.safe_load(fh)
     except OSError as exc:
-        raise ConfigError(f"config file {str(path)!r} cannot be read: {exc}") from exc
-    except yaml.YAMLError as exc:
+        raise ConfigError(f"config file {str(path)!r} cannot be read: "
+                          f"{exc.strerror or exc}") from exc
+    except (yaml.YAMLError, UnicodeDecodeError) as exc:
         raise ConfigError(f"config file {str(path)!r} is not valid YAML: {exc}") from exc
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"config file {str(path)!r}: got {type(data).__name__} {data!r}; "
+                          "expected a mapping")
+    return data
+
+
+def load_config(path: str | Path | Sequence[str | Path] | None = None) -> dict[str, Any]:
+    """Read YAML config files (or none: all defaults), fill defaults and validate.
+
+    Args:
+        path: One file, several (later files override earlier ones, deep-merged as Snakemake
+            merges several --configfile), or None.
+
+    Raises:
+        ConfigError: When a file is missing, not YAML or the merged config is not valid.
+    """
+    paths = [] if path is None else [path] if isinstance(path, str | Path) else list(path)
+    merged: dict[str, Any] = {}
+    for item in paths:
+        merged = deep_merge(merged, _read_yaml(item))
     try:
-        return validate_config(data)
+        return validate_config(merged)
     except ConfigError as exc:
-        raise ConfigError(f"{path}: {exc}") from None
+        if not paths:
+            raise
+        raise ConfigError(f"{', '.join(str(p) for p in paths)}: {exc}") from None
 
 
 def default_config() -> dict[str, Any]:

@@ -12,9 +12,9 @@ rule smm:
         **model_params(),
         code=code("smm"),
     log:
-        "logs/smm/{method}/{taskset}.log",
+        res("logs/smm/{method}/{taskset}.log"),
     benchmark:
-        "benchmarks/smm/{method}/{taskset}.tsv"
+        res("benchmarks/smm/{method}/{taskset}.tsv")
     conda:
         "../envs/smmdesign.yaml"
     script:
@@ -37,7 +37,7 @@ rule metrics:
     params:
         code=code("metrics"),
     log:
-        "logs/evaluation/metrics.log",
+        res("logs/evaluation/metrics.log"),
     conda:
         "../envs/smmdesign.yaml"
     script:

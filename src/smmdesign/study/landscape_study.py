@@ -20,7 +20,7 @@ from smmdesign.optimize.landscape import (
 from smmdesign.optimize.objective import DesignObjective, objective_of, scoring_code_hash
 from smmdesign.plots.study import plot_landscape_slices
 from smmdesign.study.common import PathLike, array_hash, read_tasks
-from smmdesign.study.rule_log import log
+from smmdesign.study.rule_log import log, progress
 from smmdesign.study_model import StudyModel
 
 OBJECTIVES = {"MD": "md", "M": "m", "SR-MD": "sr_md"}  # optimizer metric -> landscape column
@@ -36,7 +36,8 @@ def landscape_shard(model: StudyModel, design_settings: DesignSettings,
     designs = settings.shard_designs(space, shard)
     model = model.with_parameterization(param)
     objective = DesignObjective(model, "MD", tasks)
-    values = sweep_shard(objective, designs)
+    report = progress(f"landscape shard {shard}/{settings.shards}", len(designs))
+    values = sweep_shard(objective, designs, on_design=lambda done, _: report(done))
     model_keys = model.meta()
     meta = {"targets": array_hash(tasks.P, tasks.C), "smm": model_keys["smm"],
             "environment": model_keys["environment"],
