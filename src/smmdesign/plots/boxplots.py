@@ -10,7 +10,15 @@ import pandas as pd
 import seaborn as sns
 
 from smmdesign.errors import ArtifactError
-from smmdesign.plots.style import TRAIN_MARKER, method_order, new_figure, palette, save
+from smmdesign.plots.style import (
+    TRAIN_MARKER,
+    merge_equal,
+    method_order,
+    method_scores,
+    new_figure,
+    palette,
+    save,
+)
 
 _SCALE = {"success_rate": 100.0}  # plotted in percent
 
@@ -20,7 +28,8 @@ def plot_metric_boxplot(metrics: pd.DataFrame, column: str, ylabel: str,
     """One box per method over every task set (train and held-out) of `column`.
 
     Held-out sets are drawn as dots, the training set as a large cross, like the paper's
-    Fig. 5(a, b).
+    Fig. 5(a, b). A method with the same scores as an earlier one (B-t that found B's design)
+    gets no box of its own; the tick says "B (= B-t)".
 
     Args:
         metrics: The metrics table (method, taskset, split, success_rate, md, m, ...).
@@ -30,9 +39,12 @@ def plot_metric_boxplot(metrics: pd.DataFrame, column: str, ylabel: str,
     """
     if column not in metrics.columns:
         raise ArtifactError(f"metrics have no column {column!r}; columns {list(metrics.columns)}")
-    data = metrics.assign(value=metrics[column].astype(float) * _SCALE.get(column, 1.0))
-    order = method_order(list(data["method"].unique()))
-    colors = palette(order)
+    present = method_order(list(metrics["method"].unique()))
+    labels = merge_equal({m: method_scores(metrics, m) for m in present})  # B-t unless = B
+    data = metrics[metrics["method"].isin(list(labels))]
+    data = data.assign(value=data[column].astype(float) * _SCALE.get(column, 1.0))
+    order = list(labels)
+    colors = palette(present)
     fig, ax = new_figure(4.8, 3.8)
     with warnings.catch_warnings():  # seaborn 0.13 passes matplotlib's deprecated `vert`
         warnings.simplefilter("ignore", DeprecationWarning)
@@ -49,6 +61,7 @@ def plot_metric_boxplot(metrics: pd.DataFrame, column: str, ylabel: str,
                c="black", zorder=5, label="training task set")
     ax.scatter([], [], marker="o", s=16, c="grey", edgecolors="black", linewidths=0.4,
                label="held-out task sets")
+    ax.set_xticks(range(len(order)), [labels[m] for m in order])
     ax.set_xlabel("design")
     ax.set_ylabel(ylabel)
     if column == "success_rate":

@@ -11,7 +11,9 @@ from matplotlib.patches import Ellipse
 from smmdesign.plots.style import (
     METHOD_LABELS,
     TRAIN_MARKER,
+    merge_equal,
     method_order,
+    method_scores,
     new_figure,
     palette,
     save,
@@ -48,12 +50,18 @@ def plot_md_vs_sr(metrics: pd.DataFrame, path: str | Path) -> None:
     """Scatter of (success rate [%], MD) per method and task set, as the paper's Fig. 5(c).
 
     Held-out sets are dots with their 2-sigma ellipse (sample covariance over the held-out
-    sets); the training set is a cross.
+    sets); the training set is a cross. A method with the same scores on every task set as an
+    earlier one (B-t that found B's design) is drawn once, labelled e.g. "B (= B-t)".
+
+    Args:
+        metrics: The metrics table (method, taskset, split, success_rate, md).
+        path: Output PNG (results/figures/md_vs_sr.png).
     """
-    order = method_order(list(metrics["method"].unique()))
-    colors = palette(order)
-    fig, ax = new_figure(6.0, 4.2)
-    for method in order:
+    present = method_order(list(metrics["method"].unique()))
+    labels = merge_equal({m: method_scores(metrics, m) for m in present})  # B-t drawn unless = B
+    colors = palette(present)
+    fig, ax = new_figure(7.8, 4.2)
+    for method, label in labels.items():
         rows = metrics[metrics["method"] == method]
         held = rows[rows["split"] == "heldout"]
         train = rows[rows["split"] == "train"]
@@ -61,7 +69,7 @@ def plot_md_vs_sr(metrics: pd.DataFrame, path: str | Path) -> None:
                         held["md"].to_numpy(float)], axis=1)
         color = colors[method]
         ax.scatter(pts[:, 0], pts[:, 1], s=22, color=color, edgecolors="black", linewidths=0.4,
-                   alpha=0.85, label=METHOD_LABELS.get(method, method))
+                   alpha=0.85, label=METHOD_LABELS.get(method, method) + label[len(method):])
         ax.scatter(100.0 * train["success_rate"], train["md"], marker=TRAIN_MARKER, s=110,
                    color=color, edgecolors="black", linewidths=0.8, zorder=5)
         ell = covariance_ellipse(pts)
@@ -74,5 +82,7 @@ def plot_md_vs_sr(metrics: pd.DataFrame, path: str | Path) -> None:
     ax.set_xlabel("success rate [%]")
     ax.set_ylabel("manipulability density MD")
     ax.autoscale_view()
-    ax.legend(loc="best", fontsize=8, frameon=True)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, fontsize=8,
+              frameon=True)  # beside the axes: covers no data
     save(fig, path)
+

@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
 matplotlib.use("Agg")  # headless: figures are files
 
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
 import seaborn as sns  # noqa: E402
 from matplotlib.axes import Axes  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
@@ -16,9 +20,12 @@ from matplotlib.figure import Figure  # noqa: E402
 from smmdesign.evaluate.metrics import METHOD_ORDER  # noqa: E402
 from smmdesign.io import atomic_path  # noqa: E402
 
-METHOD_COLORS: dict[str, str] = {"MD": "#1b9e77", "M": "#7570b3", "E": "#d95f02", "B": "#e7298a",
-                                 "B-t": "#f4a6c8", "SR-MD": "#66a61e", "MD-E": "#1f78b4",
-                                 "M-E": "#a6761d"}
+# The Okabe-Ito colour-blind-safe palette, one colour per method (the same in every figure):
+# hues far apart for the methods shown together, B black and its equal-time twin B-t grey.
+METHOD_COLORS: dict[str, str] = {"MD": "#0072B2", "M": "#E69F00", "E": "#009E73",
+                                 "B": "#000000", "B-t": "#999999", "SR-MD": "#D55E00",
+                                 "MD-E": "#CC79A7", "M-E": "#56B4E9"}
+EXTRA_COLORS: tuple[str, ...] = ("#F0E442", "#882255", "#44AA99", "#332288")  # other methods
 METHOD_LABELS: dict[str, str] = {"MD": "MD (PSO, density)", "M": "M (PSO, max)",
                                  "E": "E (expert)", "B": "B (MMC baseline)",
                                  "B-t": "B-t (MMC, equal time)", "SR-MD": "SR-MD (reach first)",
@@ -34,9 +41,46 @@ def method_order(methods: list[str]) -> list[str]:
 
 
 def palette(methods: list[str]) -> dict[str, str]:
-    """Colour per method; methods outside MD/M/E/B get seaborn's default colours."""
-    extra = sns.color_palette("tab10", len(methods))
-    return {m: METHOD_COLORS.get(m, extra[i]) for i, m in enumerate(methods)}
+    """Colour per method: METHOD_COLORS, other names the EXTRA_COLORS in turn (then tab10)."""
+    extra = list(EXTRA_COLORS) + [matplotlib.colors.to_hex(c)
+                                  for c in sns.color_palette("tab10", len(methods))]
+    others = [m for m in methods if m not in METHOD_COLORS]
+    return {m: METHOD_COLORS[m] if m in METHOD_COLORS else extra[others.index(m)]
+            for m in methods}
+
+
+def merge_equal(values: Mapping[str, Any]) -> dict[str, str]:
+    """The methods to draw, in the paper's order, each with its legend label: a method whose
+    value (design, scores) equals an earlier one's is not drawn again but named in that one's
+    label, e.g. {"B": "B (= B-t)"} when B-t found B's design.
+
+    Args:
+        values: Method -> what identifies its result (a design vector, a tuple of scores, ...);
+            compared with numpy.array_equal (NaN equal to NaN).
+    """
+    kept: dict[str, list[str]] = {}
+    for m in method_order(list(values)):
+        a = np.asarray(values[m])
+        twin = next((k for k in kept if _equal(np.asarray(values[k]), a)), None)
+        if twin is None:
+            kept[m] = [m]
+        else:
+            kept[twin].append(m)
+    return {k: k if len(v) == 1 else f"{k} (= {', '.join(v[1:])})" for k, v in kept.items()}
+
+
+def method_scores(metrics: pd.DataFrame, method: str) -> np.ndarray:
+    """(task sets, 2) success rate and MD of a method, by task set: equal rows = same design."""
+    rows = metrics[metrics["method"] == method].sort_values("taskset")
+    return rows[["success_rate", "md"]].to_numpy(float)
+
+
+def _equal(a: np.ndarray, b: np.ndarray) -> bool:
+    if a.shape != b.shape:
+        return False
+    if a.dtype.kind in "fc" and b.dtype.kind in "fc":
+        return bool(np.array_equal(a, b, equal_nan=True))
+    return bool(np.array_equal(a, b))
 
 
 def new_figure(width: float, height: float) -> tuple[Figure, Axes]:
