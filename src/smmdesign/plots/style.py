@@ -91,7 +91,8 @@ def new_figure(width: float, height: float) -> tuple[Figure, Axes]:
 
 def save(fig: Figure, path: str | Path) -> None:
     """Save as PNG atomically and close the figure."""
-    fig.tight_layout()
+    if fig.get_layout_engine() is None:  # figures laid out by constrained layout keep it
+        fig.tight_layout()
     with atomic_path(path) as tmp:
         fig.savefig(tmp, format="png", dpi=DPI)
     plt.close(fig)
