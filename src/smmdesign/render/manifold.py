@@ -204,14 +204,83 @@ def ghost_scene_arrays(cache: Mapping[str, Any], pair: int, arm: int = 0,
     return {"base_in_world": bases, "q": q, "ghost_q": ghosts, "ghost_mu": ghost_mu}
 
 
+def ghost_colors(mu: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Colours of the ghosts: one distinct viridis colour per ghost, in order of μ (the lowest
+    μ darkest), so that overlapping ghosts still read apart. Returns (G, 3) RGB in [0, 1] and
+    the order (G,) of the ghosts by μ (ascending)."""
+    mu = np.asarray(mu, float)
+    order = np.argsort(mu, kind="stable")
+    rank = np.empty(mu.size, int)
+    rank[order] = np.arange(mu.size)
+    import matplotlib
+
+    levels = np.linspace(0.0, 1.0, max(mu.size, 2))
+    return matplotlib.colormaps["viridis"](levels[rank])[:, :3], order
+
+
+def ghost_figure(image: np.ndarray, mu: np.ndarray, title: str, arm: int = 0,
+                 reaches: str = "P", dpi: int = 100) -> Any:
+    """The ghost render framed as a figure: a title, a legend of what is drawn and a colour
+    bar with each ghost's μ (one colour per ghost, `ghost_colors`).
+
+    Args:
+        image: (H, W, 3) uint8 render.
+        mu: (G,) manipulability μ of the ghosts (in the order they were drawn).
+        title: Figure title.
+        arm: The ghosted arm.
+        reaches: What that arm reaches, "P" (pepper) or "C" (peduncle).
+        dpi: Figure resolution [dots per inch]; the image is shown at one pixel per dot.
+
+    Returns:
+        The matplotlib Figure (the caller saves and closes it).
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+    from matplotlib.lines import Line2D
+
+    from smmdesign.render.scene import ARM_TINT, PEPPER_RGBA
+
+    h, w = image.shape[:2]
+    mu = np.asarray(mu, float)
+    rgb, order = ghost_colors(mu)
+    fig = plt.figure(figsize=(w / dpi, h / dpi + 1.6), dpi=dpi, layout="constrained")
+    ax = fig.add_subplot()
+    ax.imshow(image)
+    ax.axis("off")
+    target = "the pepper P" if reaches == "P" else "the peduncle C" if reaches == "C" else reaches
+    ax.set_title(title, fontsize=11)
+    other = 1 - arm if arm in (0, 1) else 0
+    handles = [Line2D([], [], ls="none", marker="s", ms=10, mfc=rgb[order[-1]] if mu.size
+                      else "0.5", mec="0.2",
+                      label=f"arm {arm}: {mu.size} configurations of its SMM (translucent), "
+                            f"all reaching {target}"),
+               Line2D([], [], ls="none", marker="s", ms=10, mfc=ARM_TINT[arm], mec="0.2",
+                      label=f"arm {arm}'s base, link 7 and tool (shared, solid)"),
+               Line2D([], [], ls="none", marker="s", ms=10, mfc="white", mec="0.2",
+                      label=f"arm {other} at its best configuration"),
+               Line2D([], [], ls="none", marker="o", ms=10, mfc=PEPPER_RGBA, mec="0.2",
+                      label="the pepper of the pair")]
+    fig.legend(handles=handles, loc="outside lower left", fontsize=8, frameon=False)
+    if mu.size:
+        cmap = ListedColormap(rgb[order])
+        norm = BoundaryNorm(np.arange(mu.size + 1) - 0.5, mu.size)
+        bar = fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=cmap), ax=ax,
+                           location="bottom", shrink=0.6, aspect=40, pad=0.01,
+                           ticks=np.arange(mu.size))
+        bar.ax.set_xticklabels([f"{v:.3f}" for v in mu[order]], fontsize=7, rotation=45)
+        bar.set_label("manipulability μ of each ghost (one colour per ghost, by μ)", fontsize=8)
+    return fig
+
+
 def write_ghost_render(output: str | Path, cache_path: str | Path, taskset_path: str | Path,
                        pair: int | None = None, arm: int = 0, n: int = 10,
                        ridge: Any = None, tool_offset: tuple[float, float, float] | None = None,
                        width: int = 1200, height: int = 900,
-                       urdf: str | Path | None = None) -> int:
+                       urdf: str | Path | None = None, title: str = "") -> int:
     """Render arm `arm` translucent at ~n configurations spread over its feasible SMM, all
-    reaching the same target, coloured by μ (viridis over the ghosts' μ range); returns the
-    pair drawn.
+    reaching the same target, one colour per ghost in order of its μ (`ghost_colors`), framed
+    with a title, a legend and a colour bar of the ghosts' μ (`ghost_figure`); returns the pair
+    drawn.
 
     Args:
         output: PNG path (e.g. results/figures/smm/{method}_ghosts.png).
@@ -223,13 +292,14 @@ def write_ghost_render(output: str | Path, cache_path: str | Path, taskset_path:
         n: Number of ghosts (1..32).
         ridge: `RidgeGeometry` of the canopy (default: the paper's).
         tool_offset: Tool point in the flange frame [m]; the cache's when None.
-        width: Image width [px].
-        height: Image height [px].
+        width: Width of the render [px] (the figure adds a margin for title and legend).
+        height: Height of the render [px].
         urdf: The arm's URDF; the package's xArm7 when None.
+        title: Title prefix (e.g. the method).
     """
-    import matplotlib
+    import matplotlib.pyplot as plt
 
-    from smmdesign.render.picture import render_scene, write_png
+    from smmdesign.render.picture import render_scene
     from smmdesign.render.scene import RidgeGeometry, Scene
     from smmdesign.smm.cache import read_smm_cache
     from smmdesign.task import read_taskset
@@ -244,14 +314,19 @@ def write_ghost_render(output: str | Path, cache_path: str | Path, taskset_path:
         raise ConfigError(f"ghost render pair {pair} outside 0..{P.shape[0] - 1}")
     arrays = ghost_scene_arrays(cache, pair, arm, n)
     mu = arrays["ghost_mu"]
-    lo, hi = (float(mu.min()), float(mu.max())) if mu.size else (0.0, 1.0)
-    norm = matplotlib.colors.Normalize(lo, max(hi, lo + 1e-9))  # the ghosts' own μ range
-    rgb = matplotlib.colormaps["viridis"](norm(mu))[:, :3]
+    rgb, _ = ghost_colors(mu)
     offset = tool_offset if tool_offset is not None else tuple(cache["attrs"]["tool_offset"])
     others = np.stack([P, C], axis=1)
     scene = Scene(base_in_world=arrays["base_in_world"], q=arrays["q"], targets=others[pair],
                   ridge=ridge or RidgeGeometry(), other_targets=np.delete(others, pair, axis=0),
                   tool_offset=tuple(float(v) for v in offset),  # type: ignore[arg-type]
                   ghost_q=arrays["ghost_q"], ghost_arm=arm, ghost_rgb=rgb)
-    write_png(output, render_scene(scene, width, height, urdf=urdf))
+    image = render_scene(scene, width, height, urdf=urdf)
+    reaches = str(cache[f"arm{arm}"]["attrs"].get("reaches", "P" if arm == 0 else "C"))
+    md = float(np.asarray(cache["pairs"]["md"])[pair])
+    fig = ghost_figure(image, mu, f"{title + ': ' if title else ''}arm {arm} along its "
+                       f"self-motion manifold, pair {pair} (pair MD {md:.4f})", arm, reaches)
+    with atomic_path(output) as tmp:
+        fig.savefig(tmp, format="png")
+    plt.close(fig)
     return pair

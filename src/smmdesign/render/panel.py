@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -34,17 +35,59 @@ def panel_caption(method: str, rho: Mapping[str, float], scores: Mapping[str, fl
     return text + ("\n" + "   ".join(parts) if parts else "")
 
 
+def panel_designs(rhos: Mapping[str, Mapping[str, float]]) -> dict[str, str]:
+    """The panels to draw, in the paper's order of the methods, each with its name: a method
+    whose ρ equals an earlier one's is not drawn again but named in that panel, "B (= B-t)"."""
+    from smmdesign.plots.style import merge_equal
+
+    return merge_equal({m: tuple(sorted((k, float(v)) for k, v in rho.items()))
+                        for m, rho in rhos.items()})
+
+
+TARGET_NAMES = {"P": "grasps the pepper P", "C": "cuts at the peduncle C"}
+
+
+def legend_entries(arm_targets: Sequence[str] = ("P", "C")
+                   ) -> list[tuple[str, tuple[float, ...], str]]:
+    """(label, RGBA, marker) of what the pictures' colours mean: each arm's tinted base, the
+    mounting frame, the pair reached, the other peppers and the canopy."""
+    from smmdesign.render.scene import (
+        ARM_TINT,
+        CUT_RGBA,
+        FRAME_RGBA,
+        OTHER_PEPPER_RGBA,
+        PEPPER_RGBA,
+        RIDGE_RGBA,
+    )
+
+    if len(arm_targets) > len(ARM_TINT):
+        raise ConfigError(f"designs panel: {len(arm_targets)} arms, the pictures tint at most "
+                          f"{len(ARM_TINT)}")
+    arms = [(f"arm {k} base ({TARGET_NAMES.get(t, 'reaches ' + t)})", ARM_TINT[k], "s")
+            for k, t in enumerate(arm_targets)]
+    return arms + [("mounting frame", FRAME_RGBA, "s"),
+                   ("pepper P of the pair drawn", PEPPER_RGBA, "o"),
+                   ("its cut point C", CUT_RGBA, "o"),
+                   ("the other peppers", OTHER_PEPPER_RGBA, "o"),
+                   ("canopy", RIDGE_RGBA, "s")]
+
+
 def write_designs_panel(output: str | Path, images: Mapping[str, str | Path],
                         rhos: Mapping[str, Mapping[str, float]],
-                        scores: Mapping[str, Mapping[str, float]], columns: int = 4,
+                        scores: Mapping[str, Mapping[str, Any]], columns: int = 4,
                         dpi: int = 150) -> None:
     """Compose the designs' pictures into one figure (PNG), like the paper's figure of designs.
 
+    Panels follow the paper's order of the methods (MD, M, E, B, B-t, SR-MD, MD-E, M-E, then
+    others); a design equal to an earlier one (B-t that found B's) shares its panel, titled
+    "B (= B-t)". A legend under the panels says what the colours of the pictures mean.
+
     Args:
         output: PNG path (written atomically).
-        images: Method -> picture (PNG) of that design, in panel order.
+        images: Method -> picture (PNG) of that design.
         rhos: Method -> ρ {field: value} (e.g. x, y, z [m], pitch_deg, camber_deg).
-        scores: Method -> {'success_rate' (0-1), 'md', 'm'} shown under ρ (any subset).
+        scores: Method -> {'success_rate' (0-1), 'md', 'm'} shown under ρ (any subset), and
+            optionally 'arm_targets' (the target each arm reaches, e.g. ["P", "C"]).
         columns: Panels per row (>= 1).
         dpi: Resolution of the written figure [dots per inch].
     """
@@ -53,27 +96,35 @@ def write_designs_panel(output: str | Path, images: Mapping[str, str | Path],
     matplotlib.use("Agg")
     import matplotlib.image as mpimg
     import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
 
-    methods = list(images)
-    if not methods:
+    if not images:
         raise ConfigError("designs panel needs at least one design picture")
     if columns < 1:
         raise ConfigError(f"designs panel columns must be >= 1, got {columns!r}")
-    missing = [m for m in methods if m not in rhos]
+    missing = [m for m in images if m not in rhos]
     if missing:
         raise ConfigError(f"designs panel: no rho for {missing}")
+    names = panel_designs({m: rhos[m] for m in images})
+    methods = list(names)
     cols = min(columns, len(methods))
     rows = -(-len(methods) // cols)
     pictures = [mpimg.imread(str(images[m])) for m in methods]
     aspect = pictures[0].shape[1] / pictures[0].shape[0]
-    fig, axes = plt.subplots(rows, cols, figsize=(4.6 * cols, (4.6 / aspect + 0.95) * rows),
+    fig, axes = plt.subplots(rows, cols, figsize=(4.6 * cols, (4.6 / aspect + 0.95) * rows + 0.5),
                              squeeze=False, layout="constrained")
     for ax in axes.flat:
         ax.axis("off")
     for ax, method, picture in zip(axes.flat, methods, pictures, strict=False):
         ax.imshow(np.asarray(picture))
-        ax.set_title(panel_caption(method, rhos[method], scores.get(method, {})), fontsize=11,
-                     linespacing=1.3)
+        ax.set_title(panel_caption(names[method], rhos[method], scores.get(method, {})),
+                     fontsize=11, linespacing=1.3)
+    targets = next((tuple(s["arm_targets"]) for s in scores.values() if "arm_targets" in s),
+                   ("P", "C"))
+    handles = [Line2D([], [], ls="none", marker=marker, ms=11, mfc=rgba, mec="0.2", label=text)
+               for text, rgba, marker in legend_entries(targets)]
+    fig.legend(handles=handles, loc="outside lower center", ncol=min(len(handles), 4),
+               fontsize=11, frameon=False)
     with atomic_path(output) as tmp:
         fig.savefig(tmp, dpi=dpi, format="png", bbox_inches="tight", pad_inches=0.08)
     plt.close(fig)

@@ -148,12 +148,16 @@ def _half_resolution_snapshot(client: int, cam: Camera, width: int,
     return rgb[rows][:, cols], seg[rows][:, cols]
 
 
+INSET_CORNER = (0, 1)  # (row, column) of the inset: top right
+
+
 def render_design(scene: Scene, width: int = 1600, height: int = 1200,
                   urdf: str | Path | None = None, inset: float = 0.3) -> np.ndarray:
     """The design picture: the three-quarter view with the top view as an inset.
 
-    The inset (a fraction `inset` of the image size, framed in grey) goes into the corner of the
-    three-quarter view that covers the fewest pixels of arms, peppers and canopy.
+    The inset (a fraction `inset` of the image size, framed in grey) always goes into the
+    top-right corner (INSET_CORNER), so that it sits in the same place in every design's
+    picture and the pictures compare at a glance.
 
     Returns:
         (height, width, 3) uint8 RGB image.
@@ -161,12 +165,9 @@ def render_design(scene: Scene, width: int = 1600, height: int = 1200,
     if not 0.1 <= inset <= 0.5:
         raise ConfigError(f"render inset {inset!r} outside the allowed 0.1..0.5")
     iw, ih = max(16, round(width * inset)), max(16, round(height * inset))
-    (main, busy), (top, _) = _render(scene, (("wide", width, height),
-                                             ("top", iw, ih)), urdf, None)
-    corners = {(r, c): busy[r * (height - ih):r * (height - ih) + ih,
-                            c * (width - iw):c * (width - iw) + iw].mean()
-               for r in (0, 1) for c in (0, 1)}
-    r, c = min(corners, key=corners.__getitem__)
+    (main, _), (top, _) = _render(scene, (("wide", width, height),
+                                          ("top", iw, ih)), urdf, None)
+    r, c = INSET_CORNER
     y0, x0 = r * (height - ih), c * (width - iw)
     out = main.copy()
     out[y0:y0 + ih, x0:x0 + iw] = top

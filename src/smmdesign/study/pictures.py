@@ -63,7 +63,8 @@ def smm_figure(robot: RobotSettings, environment: Environment, settings: RenderS
     pair = write_smm_figure(figure, smm, title=method)
     write_ghost_render(ghosts, smm, taskset, pair=pair, n=settings.ghosts,
                        ridge=ridge_geometry(environment.ridge), tool_offset=robot.tool_offset,
-                       width=settings.width, height=settings.height, urdf=robot.urdf_path)
+                       width=settings.width, height=settings.height, urdf=robot.urdf_path,
+                       title=method)
     log.info("smm figure of %s: pair %d -> %s, %s", method, pair, figure, ghosts)
 
 
