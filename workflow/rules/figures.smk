@@ -137,12 +137,9 @@ rule viewer:
         smm=res("smm/{method}/train.h5"),
         taskset=res("tasks/train.h5"),
     output:
-        report(
-            res("viewer/{method}.html"),
-            caption="../report/viewer.rst",
-            category="Viewer",
-            subcategory="{method}",
-        ),
+        # Not embedded in the report (each viewer is megabytes of meshes): the caption of the
+        # design's picture links it (workflow/report/design.rst).
+        res("viewer/{method}.html"),
     params:
         robot=section("robot"),
         environment=section("environment"),

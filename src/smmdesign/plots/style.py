@@ -21,9 +21,10 @@ from smmdesign.evaluate.metrics import METHOD_ORDER  # noqa: E402
 from smmdesign.io import atomic_path  # noqa: E402
 
 # The Okabe-Ito colour-blind-safe palette, one colour per method (the same in every figure):
-# hues far apart for the methods shown together, B black and its equal-time twin B-t grey.
+# hues far apart for the methods shown together, B black and its equal-time twin B-t dark
+# grey (every pair >= 15 CIELAB Delta E apart also under simulated colour blindness, tested).
 METHOD_COLORS: dict[str, str] = {"MD": "#0072B2", "M": "#E69F00", "E": "#009E73",
-                                 "B": "#000000", "B-t": "#999999", "SR-MD": "#D55E00",
+                                 "B": "#000000", "B-t": "#595959", "SR-MD": "#D55E00",
                                  "MD-E": "#CC79A7", "M-E": "#56B4E9"}
 EXTRA_COLORS: tuple[str, ...] = ("#F0E442", "#882255", "#44AA99", "#332288")  # other methods
 METHOD_LABELS: dict[str, str] = {"MD": "MD (PSO, density)", "M": "M (PSO, max)",

@@ -76,7 +76,28 @@ def write_designs_panel(output: str | Path, images: Mapping[str, str | Path],
                         rhos: Mapping[str, Mapping[str, float]],
                         scores: Mapping[str, Mapping[str, Any]], columns: int = 4,
                         dpi: int = 150) -> None:
-    """Compose the designs' pictures into one figure (PNG), like the paper's figure of designs.
+    """Write `designs_panel_figure(images, rhos, scores, columns)` as a PNG, atomically.
+
+    Args:
+        output: PNG path.
+        images: Method -> picture (PNG) of that design.
+        rhos: Method -> ρ {field: value}.
+        scores: Method -> scores (see `designs_panel_figure`).
+        columns: Panels per row (>= 1).
+        dpi: Resolution of the written figure [dots per inch].
+    """
+    import matplotlib.pyplot as plt
+
+    fig = designs_panel_figure(images, rhos, scores, columns)
+    with atomic_path(output) as tmp:
+        fig.savefig(tmp, dpi=dpi, format="png", bbox_inches="tight", pad_inches=0.08)
+    plt.close(fig)
+
+
+def designs_panel_figure(images: Mapping[str, str | Path],
+                         rhos: Mapping[str, Mapping[str, float]],
+                         scores: Mapping[str, Mapping[str, Any]], columns: int = 4) -> Any:
+    """Compose the designs' pictures into one figure, like the paper's figure of designs.
 
     Panels follow the paper's order of the methods (MD, M, E, B, B-t, SR-MD, MD-E, M-E, then
     others); a design equal to an earlier one (B-t that found B's) shares its panel, titled
@@ -89,7 +110,9 @@ def write_designs_panel(output: str | Path, images: Mapping[str, str | Path],
         scores: Method -> {'success_rate' (0-1), 'md', 'm'} shown under ρ (any subset), and
             optionally 'arm_targets' (the target each arm reaches, e.g. ["P", "C"]).
         columns: Panels per row (>= 1).
-        dpi: Resolution of the written figure [dots per inch].
+
+    Returns:
+        The matplotlib Figure (the caller saves and closes it).
     """
     import matplotlib
 
@@ -125,6 +148,4 @@ def write_designs_panel(output: str | Path, images: Mapping[str, str | Path],
                for text, rgba, marker in legend_entries(targets)]
     fig.legend(handles=handles, loc="outside lower center", ncol=min(len(handles), 4),
                fontsize=11, frameon=False)
-    with atomic_path(output) as tmp:
-        fig.savefig(tmp, dpi=dpi, format="png", bbox_inches="tight", pad_inches=0.08)
-    plt.close(fig)
+    return fig
