@@ -187,9 +187,12 @@ def test_design_picture_has_arms_peppers_canopy_and_the_top_inset(tmp_path: Path
     assert white.sum() > 100  # xArm white shells (the sky is pure white, 255)
     red = (img[..., 0] > img[..., 1] + 80) & (img[..., 0] > img[..., 2] + 80)
     assert red.sum() > 5  # peppers
-    # The inset's grey frame: a full row of (90, 90, 90) at its top or bottom edge.
-    frame_rows = (np.abs(img - 90).max(axis=2) <= 1).sum(axis=1)
-    assert frame_rows.max() >= round(0.3 * w) - 1
+    # The inset's grey frame (90, 90, 90), always in the top-right corner.
+    iw, ih = round(0.3 * w), round(0.3 * h)
+    grey = np.abs(img - 90).max(axis=2) <= 1
+    assert grey[0, w - iw:].all() and grey[ih - 1, w - iw:].all()  # top and bottom edges
+    assert grey[:ih, w - iw].all() and grey[:ih, w - 1].all()  # left and right edges
+    assert not grey[ih + 2:, :].all(axis=1).any()  # no frame elsewhere
 
 
 def test_designs_panel_composes_pictures_with_captions(tmp_path: Path) -> None:
@@ -213,6 +216,36 @@ def test_designs_panel_composes_pictures_with_captions(tmp_path: Path) -> None:
     assert table == "T\nx=0.300 m  y=0.000 m  z=0.300 m\ntilt=15°"
     with pytest.raises(ConfigError, match="rho"):
         write_designs_panel(tmp_path / "p.png", {"C": tmp_path / "A.png"}, rhos, scores)
+
+
+def test_designs_panel_order_twins_and_colour_legend(tmp_path: Path) -> None:
+    import matplotlib.pyplot as plt
+
+    from smmdesign.render.panel import designs_panel_figure
+    from smmdesign.render.scene import ARM_TINT
+
+    mpimg.imsave(tmp_path / "p.png", np.full((30, 40, 3), 0.5))
+    given = ["SR-MD", "MD-E", "B-t", "E", "B", "M", "MD"]  # the config's order, not the paper's
+    rng = np.random.default_rng(0)
+    rhos = {m: {"x": float(rng.random()), "pitch_deg": float(rng.integers(-90, 90))}
+            for m in given}
+    images = {m: tmp_path / "p.png" for m in given}
+    for equal in (True, False):
+        rhos["B-t"] = dict(rhos["B"]) if equal else {**rhos["B"], "x": rhos["B"]["x"] + 0.01}
+        scores = {m: {"success_rate": 0.5, "arm_targets": ["P", "C"]} for m in given}
+        fig = designs_panel_figure(images, rhos, scores)
+        titles = [ax.get_title().split("\n")[0] for ax in fig.axes if ax.get_title()]
+        if equal:
+            assert titles == ["MD", "M", "E", "B (= B-t)", "SR-MD", "MD-E"]
+        else:
+            assert titles == ["MD", "M", "E", "B", "B-t", "SR-MD", "MD-E"]
+        (legend,) = fig.legends
+        labels = [t.get_text() for t in legend.get_texts()]
+        assert labels[:2] == ["arm 0 base (grasps the pepper P)",
+                              "arm 1 base (cuts at the peduncle C)"]
+        colours = [h.get_markerfacecolor() for h in legend.legend_handles[:2]]
+        np.testing.assert_allclose(np.array(colours, float), np.array(ARM_TINT[:2]))
+        plt.close(fig)
 
 
 def test_render_settings_defaults_and_refusals() -> None:

@@ -10,6 +10,8 @@ from smmdesign.errors import ConfigError
 from smmdesign.render.manifold import (
     arm_manifold,
     curve_order,
+    ghost_colors,
+    ghost_figure,
     pick_cache_pair,
     spread_configurations,
     write_ghost_render,
@@ -91,7 +93,40 @@ def test_smm_figure_and_ghosts_from_a_real_cache(tiny, tmp_path):
     write_ghost_render(tmp_path / "ghost.png", folder / "smm.h5", folder / "train.h5", n=6,
                        width=w, height=h)
     ghost = (mpimg.imread(tmp_path / "ghost.png")[..., :3] * 255).astype(int)
-    assert ghost.shape == (h, w, 3)
+    assert ghost.shape[0] > h and ghost.shape[1] >= w  # the render, framed
     r, g, b = ghost[..., 0], ghost[..., 1], ghost[..., 2]
     violet = (b > g + 20) & (r > g + 10)  # the low-μ end of viridis, translucent
     assert violet.sum() > 10
+
+
+def test_ghost_colours_are_distinct_and_ordered_by_mu():
+    import matplotlib
+
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        mu = rng.random(rng.integers(1, 33))
+        rgb, order = ghost_colors(mu)
+        np.testing.assert_array_equal(mu[order], np.sort(mu))
+        assert len({tuple(c) for c in np.round(rgb, 6)}) == mu.size  # one colour per ghost
+        # Reference: viridis at equal steps in the order of μ (the lowest μ at 0).
+        ranks = np.argsort(np.argsort(mu, kind="stable"), kind="stable")
+        levels = ranks / max(mu.size - 1, 1)
+        np.testing.assert_allclose(rgb, matplotlib.colormaps["viridis"](levels)[:, :3])
+
+
+def test_ghost_figure_has_title_legend_and_each_ghosts_mu():
+    import matplotlib.pyplot as plt
+
+    mu = np.array([0.031, 0.012, 0.020])
+    fig = ghost_figure(np.zeros((90, 120, 3), np.uint8), mu, "MD: arm 0 along its SMM", arm=0,
+                       reaches="P")
+    image_ax, bar_ax = fig.axes
+    assert image_ax.get_title() == "MD: arm 0 along its SMM"
+    (legend,) = fig.legends
+    labels = [t.get_text() for t in legend.get_texts()]
+    assert labels[0] == "arm 0: 3 configurations of its SMM (translucent), all reaching the " \
+                        "pepper P"
+    assert "arm 1 at its best configuration" in labels
+    assert [t.get_text() for t in bar_ax.get_xticklabels()] == ["0.012", "0.020", "0.031"]
+    assert "μ" in bar_ax.get_xlabel()
+    plt.close(fig)
