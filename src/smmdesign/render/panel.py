@@ -40,7 +40,8 @@ def panel_designs(rhos: Mapping[str, Mapping[str, float]]) -> dict[str, str]:
     whose ρ equals an earlier one's is not drawn again but named in that panel, "B (= B-t)"."""
     from smmdesign.plots.style import merge_equal
 
-    return merge_equal({m: tuple(sorted((k, float(v)) for k, v in rho.items()))
+    fields = sorted({k for rho in rhos.values() for k in rho})
+    return merge_equal({m: np.array([float(rho.get(k, np.nan)) for k in fields])
                         for m, rho in rhos.items()})
 
 
@@ -63,8 +64,9 @@ def legend_entries(arm_targets: Sequence[str] = ("P", "C")
     if len(arm_targets) > len(ARM_TINT):
         raise ConfigError(f"designs panel: {len(arm_targets)} arms, the pictures tint at most "
                           f"{len(ARM_TINT)}")
-    arms = [(f"arm {k} base ({TARGET_NAMES.get(t, 'reaches ' + t)})", ARM_TINT[k], "s")
-            for k, t in enumerate(arm_targets)]
+    arms: list[tuple[str, tuple[float, ...], str]] = [
+        (f"arm {k} base ({TARGET_NAMES.get(t, 'reaches ' + t)})", ARM_TINT[k], "s")
+        for k, t in enumerate(arm_targets)]
     return arms + [("mounting frame", FRAME_RGBA, "s"),
                    ("pepper P of the pair drawn", PEPPER_RGBA, "o"),
                    ("its cut point C", CUT_RGBA, "o"),
