@@ -41,5 +41,6 @@ def plot_arm_arm(frame: pd.DataFrame, path: str | Path) -> None:
     ax.set_xticks(range(len(methods)), [labels[m] for m in methods])
     ax.set_ylabel("held-out success rate [%]")
     ax.set_ylim(0, 100)
-    ax.legend(fontsize=7, loc="lower right")
+    ax.legend(fontsize=7, loc="lower left", bbox_to_anchor=(0.0, 1.01), ncol=2,
+              borderaxespad=0.0)  # above the axes: covers no bar
     save(fig, path)

@@ -58,7 +58,8 @@ def plot_metric_boxplot(metrics: pd.DataFrame, column: str, ylabel: str,
     train = data[data["split"] == "train"]
     xpos = {m: i for i, m in enumerate(order)}
     ax.scatter([xpos[m] for m in train["method"]], train["value"], marker=TRAIN_MARKER, s=110,
-               c="black", zorder=5, label="training task set")
+               c="black", edgecolors="white", linewidths=0.8, zorder=5,
+               label="training task set")
     ax.scatter([], [], marker="o", s=16, c="grey", edgecolors="black", linewidths=0.4,
                label="held-out task sets")
     ax.set_xticks(range(len(order)), [labels[m] for m in order])
