@@ -218,8 +218,11 @@ def ghost_colors(mu: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return matplotlib.colormaps["viridis"](levels[rank])[:, :3], order
 
 
+GHOST_FIGURE_WIDTH = 8.0  # [in] whatever the render's size, so that the text stays legible
+
+
 def ghost_figure(image: np.ndarray, mu: np.ndarray, title: str, arm: int = 0,
-                 reaches: str = "P", dpi: int = 100) -> Any:
+                 reaches: str = "P") -> Any:
     """The ghost render framed as a figure: a title, a legend of what is drawn and a colour
     bar with each ghost's μ (one colour per ghost, `ghost_colors`).
 
@@ -229,7 +232,9 @@ def ghost_figure(image: np.ndarray, mu: np.ndarray, title: str, arm: int = 0,
         title: Figure title.
         arm: The ghosted arm.
         reaches: What that arm reaches, "P" (pepper) or "C" (peduncle).
-        dpi: Figure resolution [dots per inch]; the image is shown at one pixel per dot.
+
+    The figure is GHOST_FIGURE_WIDTH wide at a resolution that shows a render of 800 px or
+    more at one pixel per dot (smaller ones are scaled up).
 
     Returns:
         The matplotlib Figure (the caller saves and closes it).
@@ -243,7 +248,9 @@ def ghost_figure(image: np.ndarray, mu: np.ndarray, title: str, arm: int = 0,
     h, w = image.shape[:2]
     mu = np.asarray(mu, float)
     rgb, order = ghost_colors(mu)
-    fig = plt.figure(figsize=(w / dpi, h / dpi + 1.6), dpi=dpi, layout="constrained")
+    width = GHOST_FIGURE_WIDTH
+    dpi = max(w / width, 100.0)
+    fig = plt.figure(figsize=(width, width * h / w + 1.9), dpi=dpi, layout="constrained")
     ax = fig.add_subplot()
     ax.imshow(image)
     ax.axis("off")

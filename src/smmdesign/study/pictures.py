@@ -50,7 +50,8 @@ def designs_panel(designs: Sequence[PathLike], summaries: Sequence[PathLike],
     rhos, scores, pictures = {}, {}, {}
     for design, summary, image in zip(designs, summaries, images, strict=True):
         d = read_design_json(design)
-        rhos[d["method"]] = d["rho_dict"]
+        fields = d["parameterization"].fields  # the parameterization's order, as in the table
+        rhos[d["method"]] = dict(zip(fields, map(float, d["rho"]), strict=True))
         scores[d["method"]] = json.loads(Path(summary).read_text())
         pictures[d["method"]] = image
     write_designs_panel(output, pictures, rhos, scores)
