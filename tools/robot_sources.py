@@ -106,6 +106,29 @@ def read_mesh_vertices(path: Path) -> np.ndarray:
     return np.unique(verts.reshape(-1, 3), axis=0)
 
 
+def collision_triangles(source: Source) -> dict[str, np.ndarray]:
+    """Collision-mesh triangles of every arm link in its link frame [m], name -> (T, 3, 3).
+
+    Placed like collision_vertices (mesh scale, then the collision origin)."""
+    from smmdesign.robot.capsule_fit import read_mesh_triangles
+
+    root = ET.parse(source.path).getroot()
+    links = {e.get("name"): e for e in root.findall("link")}
+    out: dict[str, np.ndarray] = {}
+    for name in source.links:
+        parts = []
+        for col in links[name].findall("collision"):
+            mesh = col.find("geometry/mesh")
+            if mesh is None:
+                raise ValueError(f"{source.name}: link {name} has a non-mesh collision shape")
+            scale = np.array([float(v) for v in mesh.get("scale", "1 1 1").split()])
+            frame = origin_matrix(col.find("origin"))
+            tri = read_mesh_triangles(resolve_mesh(source.path, mesh.get("filename", "")), scale)
+            parts.append(tri @ frame[:3, :3].T + frame[:3, 3])
+        out[name] = np.concatenate(parts)
+    return out
+
+
 def resolve_mesh(urdf: Path, filename: str) -> Path:
     """A URDF mesh filename as PyBullet finds it: 'package://' dropped, relative to the URDF."""
     for prefix in ("package://", "model://"):
