@@ -1,0 +1,93 @@
+"""Collision checks on the arms' real collision meshes with coal (dev code, the reference that
+our capsules are measured against; not imported by the package).
+
+Geometry per packaged arm, in each link frame:
+- panda, iiwa7: the collision meshes of the source URDF in pybullet_data (tools/robot_sources.py),
+  placed as PyBullet places them;
+- xarm7: the official meshes in src/smmdesign/robot/meshes/xarm7 (the visual meshes, at the link
+  frame, also used as collision geometry by xarm_ros/MoveIt).
+Each mesh is a coal BVHModelOBBRSS triangle soup: two links collide when their triangles
+intersect (as FCL does in MoveIt); link frames come from the packaged robot's FK
+(smmdesign.robot.load_robot, equal to the source's to 1e-12 m). The ground z <= 0 (base at the
+origin) is hit when any vertex of a moving link is below z = 0 (exact for a half-space).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import coal
+import numpy as np
+
+from smmdesign.robot import Robot, load_robot
+from smmdesign.robot.capsule_fit import read_mesh_triangles
+
+REPO = Path(__file__).resolve().parents[1]
+XARM7_MESHES = REPO / "src" / "smmdesign" / "robot" / "meshes" / "xarm7"
+XARM7_LINKS = ["link_base"] + [f"link{i}" for i in range(1, 8)]
+GEOMETRY = {
+    "panda": "coal triangle meshes of pybullet_data/franka_panda/panda.urdf's collision meshes",
+    "iiwa7": "coal triangle meshes of pybullet_data/kuka_iiwa/model.urdf's collision meshes",
+    "xarm7": "coal triangle meshes of the official xArm7 meshes (robot/meshes/xarm7)",
+}
+
+
+def link_triangles(robot: str) -> list[np.ndarray]:
+    """(T, 3, 3) collision triangles of the base and links 1..7 in their link frames [m]."""
+    if robot == "xarm7":
+        return [read_mesh_triangles(XARM7_MESHES / f"{n}.stl") for n in XARM7_LINKS]
+    from robot_sources import SOURCES, collision_triangles
+
+    tris = collision_triangles(SOURCES[robot])
+    return [tris[n] for n in SOURCES[robot].links]
+
+
+def _bvh(tri: np.ndarray) -> coal.BVHModelOBBRSS:
+    verts = tri.reshape(-1, 3)
+    model = coal.BVHModelOBBRSS()
+    model.beginModel(len(tri), len(verts))
+    model.addVertices(verts)
+    model.addTriangles(np.arange(len(verts)).reshape(-1, 3))
+    model.endModel()
+    return model
+
+
+@dataclass
+class MeshArm:
+    """A packaged arm with its collision meshes.
+
+    Attributes:
+        name: Packaged robot name.
+        robot: The packaged robot (capsules, FK, limits, SRDF pairs).
+        triangles: Per link 0..7, (T, 3, 3) in the link frame [m].
+        models: Per link, the coal BVH of its triangles.
+        geometry: One line saying what the meshes are.
+    """
+
+    name: str
+    robot: Robot
+    triangles: list[np.ndarray]
+    models: list[coal.BVHModelOBBRSS]
+    geometry: str
+
+    def collide(self, link_poses: np.ndarray, pairs: list[tuple[int, int]]) -> np.ndarray:
+        """(len(pairs),) bool: the two links' meshes intersect at link poses (8, 4, 4)."""
+        tf = [coal.Transform3s(p[:3, :3].copy(), p[:3, 3].copy()) for p in link_poses]
+        req = coal.CollisionRequest()
+        out = np.zeros(len(pairs), dtype=bool)
+        for k, (i, j) in enumerate(pairs):
+            res = coal.CollisionResult()
+            out[k] = coal.collide(self.models[i], tf[i], self.models[j], tf[j], req, res) > 0
+        return out
+
+    def ground_depth(self, link_poses: np.ndarray) -> float:
+        """Lowest z of the moving links' meshes [m] at link poses (8, 4, 4); < 0: in the ground."""
+        return min(float((tri.reshape(-1, 3) @ p[:3, :3].T[:, 2] + p[2, 3]).min())
+                   for tri, p in zip(self.triangles[1:], link_poses[1:], strict=True))
+
+
+def mesh_arm(robot: str) -> MeshArm:
+    """Load a packaged arm (`panda`, `iiwa7`, `xarm7`) with its collision meshes."""
+    tris = link_triangles(robot)
+    return MeshArm(robot, load_robot(robot), tris, [_bvh(t) for t in tris], GEOMETRY[robot])
