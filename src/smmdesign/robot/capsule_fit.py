@@ -24,7 +24,7 @@ from scipy.optimize import minimize
 MARGIN = 0.0035  # [m] every surface sample this deep inside its link's capsules
 SAMPLE_SPACING = 0.0015  # [m] surface sampling for the final radii and the coverage check
 # so every point of the surface lies at least MARGIN - SAMPLE_SPACING = 2 mm inside.
-FIT_SPACING = 0.01  # [m] coarser surface sampling while the segments are optimised
+FIT_SPACING = 0.02  # [m] coarser surface sampling while the segments are optimised
 RADIUS_WEIGHT = 0.02  # [m^2] fit cost per metre of radius (slender capsules, not fat spheres)
 FREE_EXCESS = 0.02  # [m] protrusion beyond the mesh box allowed before excess_weight applies
 SIDES = ("-x", "-y", "-z", "+x", "+y", "+z")

@@ -26,7 +26,7 @@
     <collision>
       <origin xyz="-0.019 0.0 0.06085" rpy="0.0 1.348625877679507 -3.1355686300736227" />
       <geometry>
-        <capsule radius="0.1398" length="0.03403718554757429" />
+        <capsule radius="0.1393" length="0.03403718554757429" />
       </geometry>
     </collision>
   </link>
@@ -46,7 +46,7 @@
     <collision>
       <origin xyz="5e-05 -0.0083 0.12015" rpy="0.0 0.10326099608575373 -1.5636535911254832" />
       <geometry>
-        <capsule radius="0.1056" length="0.1358234883957852" />
+        <capsule radius="0.1051" length="0.1358234883957852" />
       </geometry>
     </collision>
   </link>
@@ -66,7 +66,7 @@
     <collision>
       <origin xyz="0.00045 0.0694 0.02" rpy="0.0 1.8399184307307774 1.5700891133343005" />
       <geometry>
-        <capsule radius="0.0983" length="0.1466798213797658" />
+        <capsule radius="0.0978" length="0.1466798213797658" />
       </geometry>
     </collision>
   </link>
@@ -86,7 +86,7 @@
     <collision>
       <origin xyz="0.0003 0.01995 0.12665" rpy="0.0 2.93587543393841 -1.5544490092992584" />
       <geometry>
-        <capsule radius="0.0839" length="0.17968878651713358" />
+        <capsule radius="0.0834" length="0.17968878651713358" />
       </geometry>
     </collision>
   </link>
@@ -106,7 +106,7 @@
     <collision>
       <origin xyz="-0.0003 0.07415 0.021949999999999997" rpy="0.0 1.3306158647034112 -1.5655435845604502" />
       <geometry>
-        <capsule radius="0.0834" length="0.15680312496886023" />
+        <capsule radius="0.0829" length="0.15680312496886023" />
       </geometry>
     </collision>
   </link>
@@ -126,13 +126,13 @@
     <collision>
       <origin xyz="-0.0006 0.00885 0.043" rpy="0.0 0.6961428503534118 1.6463280368071507" />
       <geometry>
-        <capsule radius="0.0795" length="0.02893181639648642" />
+        <capsule radius="0.079" length="0.02893181639648642" />
       </geometry>
     </collision>
     <collision>
       <origin xyz="0.00105 0.060399999999999995 0.17864999999999998" rpy="0.0 3.0853501434048227 -1.085174233497428" />
       <geometry>
-        <capsule radius="0.0655" length="0.07241450131016577" />
+        <capsule radius="0.0662" length="0.07241450131016577" />
       </geometry>
     </collision>
   </link>
@@ -152,7 +152,7 @@
     <collision>
       <origin xyz="5e-05 -0.0008500000000000001 -0.00295" rpy="0.0 1.4574133196846444 1.5687259363784147" />
       <geometry>
-        <capsule radius="0.0819" length="0.048612241256704054" />
+        <capsule radius="0.0814" length="0.048612241256704054" />
       </geometry>
     </collision>
   </link>
@@ -172,7 +172,7 @@
     <collision>
       <origin xyz="5.000000000000002e-05 0.0 0.0134" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <capsule radius="0.0576" length="0.0029" />
+        <capsule radius="0.0571" length="0.0029" />
       </geometry>
     </collision>
   </link>
