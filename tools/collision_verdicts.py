@@ -1,0 +1,124 @@
+"""The Filter's self-collision and ground verdicts against the real collision meshes (dev script).
+
+Per packaged arm, on N random in-limit configurations (numpy default_rng(SEED), uniform in the
+limits), base at the world origin, ground z <= 0:
+- the meshes' verdict (tools/mesh_collision.py, coal): each non-adjacent link pair (enabled in
+  the SRDF or not) intersects or not; a moving link's mesh below z = 0 or not;
+- the Filter's verdict (smmdesign.smm.filter): self_collision_clearance < 0 over the robot's SRDF
+  pairs, or obstacle_clearance to the ground < 0.
+A false negative is a configuration where the meshes collide and the Filter says free; it is
+counted per mesh pair (and for the ground) that collides in it. The conservative rate is the
+share of mesh-free configurations that the Filter calls in collision.
+
+Run: python tools/collision_verdicts.py [panda iiwa7 xarm7] [--samples N]   (default 10,000)
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from mesh_collision import MeshArm, mesh_arm
+
+from smmdesign.environment import ground
+from smmdesign.smm.filter import obstacle_clearance, self_collision_clearance
+
+SEED = 20261218
+N_SAMPLES = 10_000
+
+
+@dataclass(frozen=True)
+class Verdicts:
+    """Mesh and Filter verdicts on the same configurations.
+
+    Attributes:
+        robot: Packaged robot name.
+        pairs: Non-adjacent link pairs (i, j), i < j.
+        mesh_pairs: (n, P) bool, the pair's meshes intersect.
+        mesh_ground: (n,) bool, a moving link's mesh is below z = 0.
+        filter_collides: (n,) bool, the Filter rejects the configuration.
+        enabled: The robot's SRDF pairs (what the Filter checks).
+        seconds: Wall time of the mesh checks [s].
+    """
+
+    robot: str
+    pairs: list[tuple[int, int]]
+    mesh_pairs: np.ndarray
+    mesh_ground: np.ndarray
+    filter_collides: np.ndarray
+    enabled: tuple[tuple[int, int], ...]
+    seconds: float
+
+    @property
+    def mesh_collides(self) -> np.ndarray:
+        return self.mesh_pairs.any(axis=1) | self.mesh_ground
+
+    @property
+    def false_negatives(self) -> np.ndarray:
+        """(n,) bool: meshes collide, the Filter says free."""
+        return self.mesh_collides & ~self.filter_collides
+
+    @property
+    def conservative_rate(self) -> float:
+        """Share of mesh-free configurations the Filter rejects."""
+        free = ~self.mesh_collides
+        return float((self.filter_collides & free).sum() / max(free.sum(), 1))
+
+
+def non_adjacent_pairs(arm: MeshArm) -> list[tuple[int, int]]:
+    """Link pairs (i, j), i < j, of the serial chain 0..7 that are not parent and child."""
+    return [(i, j) for i in range(8) for j in range(i + 2, 8)]
+
+
+def verdicts(robot: str, n: int = N_SAMPLES, seed: int = SEED) -> Verdicts:
+    """Mesh and Filter verdicts for a packaged robot on n seeded in-limit configurations."""
+    arm = mesh_arm(robot)
+    model = arm.robot
+    lim = model.joint_limits
+    q = lim[:, 0] + (lim[:, 1] - lim[:, 0]) * np.random.default_rng(seed).random((n, 7))
+    poses = model.link_poses(q)
+    flt = (self_collision_clearance(model, poses) < 0.0) | (
+        obstacle_clearance(model, poses, [ground()]) < 0.0)
+    pairs = non_adjacent_pairs(arm)
+    start = time.perf_counter()
+    mesh = np.array([arm.collide(p, pairs) for p in poses])
+    low = np.array([arm.ground_depth(p) for p in poses])
+    return Verdicts(robot, pairs, mesh, low < 0.0, flt, model.self_collision_pairs,
+                    time.perf_counter() - start)
+
+
+def table(v: Verdicts, names: tuple[str, ...]) -> str:
+    """Per pair: mesh collisions, false negatives; then ground and totals."""
+    n = len(v.filter_collides)
+    fn = v.false_negatives
+    lines = [f"{v.robot}: {n} configurations, mesh checks {v.seconds:.1f} s",
+             f"  {'pair':32s} {'SRDF':8s} {'mesh hits':>9s} {'false neg':>9s}"]
+    for k, (i, j) in enumerate(v.pairs):
+        tag = "enabled" if (i, j) in v.enabled else "disabled"
+        lines.append(f"  {names[i] + '-' + names[j]:32s} {tag:8s} {int(v.mesh_pairs[:, k].sum()):9d} "
+                     f"{int((v.mesh_pairs[:, k] & fn).sum()):9d}")
+    lines.append(f"  {'ground':32s} {'':8s} {int(v.mesh_ground.sum()):9d} "
+                 f"{int((v.mesh_ground & fn).sum()):9d}")
+    free = int((~v.mesh_collides).sum())
+    lines.append(f"  false negatives: {int(fn.sum())} of {n}; mesh-free {free}, Filter rejects "
+                 f"{int((v.filter_collides & ~v.mesh_collides).sum())} of them: conservative "
+                 f"rate {v.conservative_rate:.2%}")
+    return "\n".join(lines)
+
+
+def main() -> None:
+    args = sys.argv[1:]
+    n = N_SAMPLES
+    if "--samples" in args:
+        k = args.index("--samples")
+        n = int(args[k + 1])
+        del args[k:k + 2]
+    for robot in args or ["panda", "iiwa7", "xarm7"]:
+        v = verdicts(robot, n)
+        print(table(v, mesh_arm(robot).robot.link_names), flush=True)
+
+
+if __name__ == "__main__":
+    main()
