@@ -34,11 +34,18 @@ ROBOT_DIR = Path(str(resources.files("smmdesign.robot")))
 SOURCES = {"panda": DATA / "franka_panda" / "panda.urdf",
            "iiwa7": DATA / "kuka_iiwa" / "model.urdf"}
 FK_TOL = 1e-12  # [m] and [-] (rotation matrix entries): our file vs the source, same PyBullet
-MIN_DEPTH = 0.0035  # [m] every mesh vertex this deep inside its capsules (fitted with 4 mm)
+# Every point of every collision surface lies this deep inside its link's capsules (fitted for
+# 2 mm), checked on samples at SPACING: a surface point is within SPACING of a sample and the
+# union's depth is 1-Lipschitz, so the check is sample depth <= -(MIN_DEPTH + SPACING).
+MIN_DEPTH = 0.001  # [m]
+SPACING = 0.001  # [m]
+TOOLS = Path(__file__).resolve().parents[1] / "tools"
 
 
 def _load_module(name: str):
-    path = Path(__file__).resolve().parents[1] / "tools" / f"{name}.py"
+    path = TOOLS / f"{name}.py"
+    if str(TOOLS) not in sys.path:
+        sys.path.insert(0, str(TOOLS))  # the tools import each other
     spec = importlib.util.spec_from_file_location(f"_tools_{name}", path)
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)
@@ -75,18 +82,6 @@ def _capsules(client: int, body: int, link: int) -> list[tuple[np.ndarray, np.nd
         half = local[:3, 2] * shape[3][0] / 2
         out.append((local[:3, 3] - half, local[:3, 3] + half, float(shape[3][1])))
     return out
-
-
-def _mesh_vertices(path: Path) -> np.ndarray:
-    """Vertices of an OBJ or binary STL file, (V, 3)."""
-    data = path.read_bytes()
-    if path.suffix == ".obj":
-        return np.array([ln.split()[1:4] for ln in data.decode().splitlines()
-                         if ln.startswith("v ")], dtype=float)
-    n = int(np.frombuffer(data, dtype="<u4", count=1, offset=80)[0])
-    assert len(data) == 84 + 50 * n, f"{path} is not a binary STL"
-    rec = np.dtype([("normal", "<f4", 3), ("v", "<f4", (3, 3)), ("attr", "<u2")])
-    return np.frombuffer(data, dtype=rec, count=n, offset=84)["v"].reshape(-1, 3).astype(float)
 
 
 @pytest.fixture(scope="module")
@@ -131,30 +126,79 @@ def test_fk_equals_source_urdf(client: int, robot: str) -> None:
 
 
 # ---- collision geometry ----
-@pytest.mark.parametrize("robot", ["panda", "iiwa7"])
-def test_capsules_cover_source_collision_meshes(client: int, robot: str) -> None:
-    src = pb.loadURDF(str(SOURCES[robot]), useFixedBase=True, physicsClientId=client)
-    ours = _load_ours(client, robot)
-    for link in range(-1, 7):
-        shapes = pb.getCollisionShapeData(src, link, physicsClientId=client)
-        assert len(shapes) == 1 and shapes[0][2] == pb.GEOM_MESH
-        # The sources place their meshes unscaled at the link frame: vertices are link coordinates.
-        dyn = pb.getDynamicsInfo(src, link, physicsClientId=client)
-        assert np.allclose(shapes[0][3], 1.0)
-        assert np.allclose(_frame(dyn[3], dyn[4]) @ _frame(shapes[0][5], shapes[0][6]), np.eye(4),
-                           atol=1e-12)
-        verts = _mesh_vertices(Path(shapes[0][4].decode()))
+def _grid_on_triangles(tri: np.ndarray, h: float) -> np.ndarray:
+    """Points A + (i/n)(B - A) + (j/n)(C - A), i + j <= n, n = ceil(longest edge / h), per
+    triangle: every point of a triangle is within h of one (a sub-triangle's corner)."""
+    out = []
+    for a, b, c in tri:
+        n = max(int(np.ceil(max(np.linalg.norm(b - a), np.linalg.norm(c - b),
+                                np.linalg.norm(a - c)) / h)), 1)
+        i, j = np.triu_indices(n + 1)  # j >= i; use (i, j - i) so that i + (j - i) <= n
+        u, v = i / n, (j - i) / n
+        out.append(a + u[:, None] * (b - a) + v[:, None] * (c - a))
+    return np.concatenate(out)
+
+
+def _union_depth(p: np.ndarray, caps: list[tuple[np.ndarray, np.ndarray, float]]) -> np.ndarray:
+    """min over capsules of (distance to the segment - radius), (N,) [m]."""
+    out = np.full(len(p), np.inf)
+    for a, b, r in caps:
+        ab = b - a
+        t = np.clip((p - a) @ ab / max(float(ab @ ab), 1e-18), 0.0, 1.0)
+        out = np.minimum(out, np.linalg.norm(p - (a + t[:, None] * ab), axis=1) - r)
+    return out
+
+
+def _worst_sample_depth(mesh: Path, frame: np.ndarray, scale: np.ndarray,
+                        caps: list[tuple[np.ndarray, np.ndarray, float]]) -> float:
+    import trimesh
+
+    m = trimesh.load(mesh, force="mesh", process=False)
+    tri = (np.asarray(m.vertices) * scale)[np.asarray(m.faces)]
+    tri = tri @ frame[:3, :3].T + frame[:3, 3]
+    pts = _grid_on_triangles(tri, SPACING)
+    return float(max(_union_depth(pts[k:k + 200_000], caps).max()
+                     for k in range(0, len(pts), 200_000)))
+
+
+@pytest.mark.parametrize("robot", ["panda", "iiwa7", "xarm7"])
+def test_capsules_cover_source_collision_surfaces(client: int, robot: str) -> None:
+    """Every point of every face (not just the vertices) of each link's collision mesh is
+    MIN_DEPTH inside the link's capsules. Meshes: the source URDF's collision meshes as PyBullet
+    places them; for the xArm7 the official meshes at the link frames."""
+    if robot == "xarm7":
+        ours = pb.loadURDF(str(ROBOT_DIR / "xarm7.urdf"), useFixedBase=True,
+                           flags=pb.URDF_IGNORE_VISUAL_SHAPES, physicsClientId=client)
+        names = ["link_base"] + [f"link{i}" for i in range(1, 8)]
+        meshes = [(ROBOT_DIR / "meshes" / "xarm7" / f"{n}.stl", np.eye(4), np.ones(3))
+                  for n in names]
+    else:
+        src = pb.loadURDF(str(SOURCES[robot]), useFixedBase=True, physicsClientId=client)
+        ours = _load_ours(client, robot)
+        meshes = []
+        for link in range(-1, 7):
+            shapes = pb.getCollisionShapeData(src, link, physicsClientId=client)
+            assert len(shapes) == 1 and shapes[0][2] == pb.GEOM_MESH
+            dyn = pb.getDynamicsInfo(src, link, physicsClientId=client)
+            frame = _frame(dyn[3], dyn[4]) @ _frame(shapes[0][5], shapes[0][6])
+            meshes.append((Path(shapes[0][4].decode()), frame, np.array(shapes[0][3])))
+    for link, (mesh, frame, scale) in zip(range(-1, 7), meshes, strict=True):
         caps = _capsules(client, ours, link)
         assert 1 <= len(caps) <= 3, (robot, link, len(caps))
-        a, b, r = (np.array(x) for x in zip(*caps, strict=True))
-        ab = b - a
-        t = np.clip(np.einsum("kvi,ki->kv", verts[None] - a[:, None], ab)
-                    / np.maximum(np.einsum("ki,ki->k", ab, ab), 1e-18)[:, None], 0.0, 1.0)
-        dist = np.linalg.norm(verts[None] - (a[:, None] + t[..., None] * ab[:, None]), axis=-1)
-        depth = (dist - r[:, None]).min(axis=0)  # < 0: inside the union
-        assert depth.max() <= -MIN_DEPTH, (robot, link, depth.max())
+        worst = _worst_sample_depth(mesh, frame, scale, caps)
+        assert worst <= -(MIN_DEPTH + SPACING), (robot, link, worst)
     if robot == "panda":  # the flange carries no collision shape
         assert pb.getCollisionShapeData(ours, 7, physicsClientId=client) == ()
+
+
+def test_vertex_coverage_misses_a_face_outside() -> None:
+    """Why the check above samples faces: a face whose corners are inside two capsules has its
+    middle outside (the earlier vertex-only check would pass it)."""
+    caps = [(np.array([-1.5, 0, 0]), np.array([-1.5, 0, 0]), 1.0),
+            (np.array([1.5, 0, 0]), np.array([1.5, 0, 0]), 1.0)]
+    tri = np.array([[[-1.5, 0, 0.5], [1.5, 0, 0.5], [1.5, 0.5, 0]]])
+    assert _union_depth(tri[0], caps).max() < 0
+    assert _union_depth(_grid_on_triangles(tri, 0.01), caps).max() > 0.5
 
 
 # ---- visual meshes ----
@@ -198,21 +242,23 @@ def test_srdf_enables_only_non_adjacent_pairs(client: int, robot: str) -> None:
     every = set(itertools.combinations(range(8), 2))
     assert {p for p in every if frozenset(names[k] for k in p) in disabled} == every - set(enabled)
     if robot == "xarm7":
-        assert enabled == SELF_COLLISION_PAIRS  # MoveIt's official list, DESIGN.md §3
+        assert enabled == SELF_COLLISION_PAIRS  # MoveIt's official list
 
 
 @pytest.mark.parametrize("robot", ["panda", "iiwa7"])
 def test_never_pairs_do_not_collide_in_a_smaller_sample(robot: str) -> None:
-    """1000 configurations of the SRDF's seed stream (a prefix of its 10,000): no "Never" pair
-    collides, and no "Always" pair is free in more than 5 % + 3 sigma of them."""
+    """1000 configurations of the SRDF's seed stream (a prefix of its 10,000), on the meshes the
+    SRDF says it was sampled on: no "Never" pair collides, and no "Always" pair is free in more
+    than 5 % + 3 sigma of them."""
     pairs = _load_module("collision_pairs")
-    arm = pairs.load_arm(ROBOT_DIR / f"{robot}.urdf")
+    arm = pairs.load_arm(ROBOT_DIR / f"{robot}.urdf", robot)
     try:
         report = pairs.classify_pairs(arm, n_samples=1000, seed=pairs.SEED)
     finally:
         pb.disconnect(arm.client)
     text = (ROBOT_DIR / f"{robot}.srdf").read_text()
     assert f"seed = {pairs.SEED}, samples = 10000" in text
+    assert f'pairs_sampled_on="{arm.mesh.geometry}"' in text and "coal" in arm.mesh.geometry
     names = report.names
     for (i, j), count in report.counts.items():
         tag = f'link1="{names[i]}" link2="{names[j]}" reason='

@@ -10,6 +10,11 @@ A false negative is a configuration where the meshes collide and the Filter says
 counted per mesh pair (and for the ground) that collides in it. The conservative rate is the
 share of mesh-free configurations that the Filter calls in collision.
 
+Also prints the link-7 clearance of two arms whose tool frames are C = P * Ty(d) apart (the
+pepper task's peduncle offset d = 0.12 m): link 7 is rigid for a given target and the tool point
+keeps link 7's orientation, so the two link-7 frames differ by the translation d along their y
+axis, for any design; a negative clearance makes every target pair arm-arm infeasible.
+
 Run: python tools/collision_verdicts.py [panda iiwa7 xarm7] [--samples N]   (default 10,000)
 """
 
@@ -23,7 +28,9 @@ import numpy as np
 from mesh_collision import MeshArm, mesh_arm
 
 from smmdesign.environment import ground
+from smmdesign.robot import Robot
 from smmdesign.smm.filter import obstacle_clearance, self_collision_clearance
+from smmdesign.smm.geometry import segment_distance
 
 SEED = 20261218
 N_SAMPLES = 10_000
@@ -38,7 +45,8 @@ class Verdicts:
         pairs: Non-adjacent link pairs (i, j), i < j.
         mesh_pairs: (n, P) bool, the pair's meshes intersect.
         mesh_ground: (n,) bool, a moving link's mesh is below z = 0.
-        filter_collides: (n,) bool, the Filter rejects the configuration.
+        filter_self: (n,) bool, the Filter's self-collision check rejects it.
+        filter_ground: (n,) bool, the Filter's ground check rejects it.
         enabled: The robot's SRDF pairs (what the Filter checks).
         seconds: Wall time of the mesh checks [s].
     """
@@ -47,9 +55,15 @@ class Verdicts:
     pairs: list[tuple[int, int]]
     mesh_pairs: np.ndarray
     mesh_ground: np.ndarray
-    filter_collides: np.ndarray
+    filter_self: np.ndarray
+    filter_ground: np.ndarray
     enabled: tuple[tuple[int, int], ...]
     seconds: float
+
+    @property
+    def filter_collides(self) -> np.ndarray:
+        """(n,) bool: the Filter rejects the configuration (self-collision or ground)."""
+        return self.filter_self | self.filter_ground
 
     @property
     def mesh_collides(self) -> np.ndarray:
@@ -67,6 +81,20 @@ class Verdicts:
         return float((self.filter_collides & free).sum() / max(free.sum(), 1))
 
 
+def link7_offset_clearance(robot: Robot, offset: float = 0.12) -> float:
+    """Smallest clearance [m] between the link-7 capsules of two arms whose link-7 frames are
+    `offset` [m] apart along their common y axis (same orientation)."""
+    caps = robot.capsules
+    sel = [k for k in range(len(caps.link)) if caps.link[k] == 7]
+    shift = np.array([0.0, offset, 0.0])
+    best = np.inf
+    for i in sel:
+        for j in sel:
+            d = segment_distance(caps.a[i], caps.b[i], caps.a[j] + shift, caps.b[j] + shift)
+            best = min(best, float(d) - caps.radius[i] - caps.radius[j])
+    return best
+
+
 def non_adjacent_pairs(arm: MeshArm) -> list[tuple[int, int]]:
     """Link pairs (i, j), i < j, of the serial chain 0..7 that are not parent and child."""
     return [(i, j) for i in range(8) for j in range(i + 2, 8)]
@@ -79,13 +107,13 @@ def verdicts(robot: str, n: int = N_SAMPLES, seed: int = SEED) -> Verdicts:
     lim = model.joint_limits
     q = lim[:, 0] + (lim[:, 1] - lim[:, 0]) * np.random.default_rng(seed).random((n, 7))
     poses = model.link_poses(q)
-    flt = (self_collision_clearance(model, poses) < 0.0) | (
-        obstacle_clearance(model, poses, [ground()]) < 0.0)
+    flt_self = self_collision_clearance(model, poses) < 0.0
+    flt_ground = obstacle_clearance(model, poses, [ground()]) < 0.0
     pairs = non_adjacent_pairs(arm)
     start = time.perf_counter()
     mesh = np.array([arm.collide(p, pairs) for p in poses])
     low = np.array([arm.ground_depth(p) for p in poses])
-    return Verdicts(robot, pairs, mesh, low < 0.0, flt, model.self_collision_pairs,
+    return Verdicts(robot, pairs, mesh, low < 0.0, flt_self, flt_ground, model.self_collision_pairs,
                     time.perf_counter() - start)
 
 
@@ -97,14 +125,17 @@ def table(v: Verdicts, names: tuple[str, ...]) -> str:
              f"  {'pair':32s} {'SRDF':8s} {'mesh hits':>9s} {'false neg':>9s}"]
     for k, (i, j) in enumerate(v.pairs):
         tag = "enabled" if (i, j) in v.enabled else "disabled"
-        lines.append(f"  {names[i] + '-' + names[j]:32s} {tag:8s} {int(v.mesh_pairs[:, k].sum()):9d} "
-                     f"{int((v.mesh_pairs[:, k] & fn).sum()):9d}")
+        hits = v.mesh_pairs[:, k]
+        lines.append(f"  {names[i] + '-' + names[j]:32s} {tag:8s} {int(hits.sum()):9d} "
+                     f"{int((hits & fn).sum()):9d}")
     lines.append(f"  {'ground':32s} {'':8s} {int(v.mesh_ground.sum()):9d} "
                  f"{int((v.mesh_ground & fn).sum()):9d}")
     free = int((~v.mesh_collides).sum())
+    fp = v.filter_collides & ~v.mesh_collides
     lines.append(f"  false negatives: {int(fn.sum())} of {n}; mesh-free {free}, Filter rejects "
-                 f"{int((v.filter_collides & ~v.mesh_collides).sum())} of them: conservative "
-                 f"rate {v.conservative_rate:.2%}")
+                 f"{int(fp.sum())} of them: conservative rate {v.conservative_rate:.2%} "
+                 f"(self-collision {int((fp & v.filter_self).sum())}, ground "
+                 f"{int((fp & v.filter_ground).sum())})")
     return "\n".join(lines)
 
 
@@ -117,7 +148,10 @@ def main() -> None:
         del args[k:k + 2]
     for robot in args or ["panda", "iiwa7", "xarm7"]:
         v = verdicts(robot, n)
-        print(table(v, mesh_arm(robot).robot.link_names), flush=True)
+        model = mesh_arm(robot).robot
+        print(table(v, model.link_names), flush=True)
+        print(f"  link-7 capsules of two arms at C = P * Ty(0.12): clearance "
+              f"{link7_offset_clearance(model) * 1e3:+.1f} mm", flush=True)
 
 
 if __name__ == "__main__":

@@ -93,13 +93,16 @@ def fit_robot(robot: str, quick: bool = False, only: list[str] | None = None,
     for name in only or source.links:
         prev = table.get(name)
         prev_segs = np.array([[c[0], c[1]] for c in prev]) if prev else None
-        before = (f"    before: {report(name, meshes[name], prev_segs, np.array([c[2] for c in prev]))}"
-                  if prev else "    before: no fit")
+        before = "    before: no fit"
+        if prev_segs is not None and prev:
+            prev_r = np.array([c[2] for c in prev])
+            before = f"    before: {report(name, meshes[name], prev_segs, prev_r)}"
         if radii_only:
             if prev_segs is None:
                 raise SystemExit(f"--radii-only: {name} has no previous fit in {out}")
             segs, r = prev_segs, cf.final_radii(prev_segs, meshes[name])
-            notes: tuple[str, ...] = ("segments kept from the previous fit, radii from the surface",)
+            notes: tuple[str, ...] = ("segments kept from the previous fit, radii from the "
+                                      "surface",)
         else:
             warm = [("previous fit", prev_segs)] if prev_segs is not None else []
             fit = cf.fit_auto(meshes[name], children.get(name), maxfev, grid, warm)
