@@ -19,8 +19,10 @@ Two sources of meshes and initial designs:
 
 Run: python tools/fit_capsules.py [MESH_DIR [LINK ...]]   (xArm7; default mesh dir
      src/smmdesign/robot/meshes/xarm7)
-     python tools/fit_capsules.py --robot panda|iiwa7 [--quick] [--radii-only] [LINK ...]
-     (only these links refitted, the others kept from tools/capsules/<robot>.json)
+     python tools/fit_capsules.py --robot panda|iiwa7 [--quick] [--radii-only] [--maxfev N]
+            [--out JSON] [LINK ...]
+     (only these links refitted, the others kept from tools/capsules/<robot>.json; --out
+     writes elsewhere, e.g. to run links in parallel)
 """
 
 from __future__ import annotations
@@ -72,7 +74,8 @@ def report(name: str, tri: np.ndarray, segs: np.ndarray, r: np.ndarray) -> str:
 
 
 def fit_robot(robot: str, quick: bool = False, only: list[str] | None = None,
-              radii_only: bool = False) -> None:
+              radii_only: bool = False, maxfev: int | None = None,
+              out: Path | None = None) -> None:
     """Refit every arm link (or those in `only`) of a tools/robot_sources.py robot; write
     tools/capsules/<robot>.json. Every side counts, the base's -z too (the shoulder check tests
     the base capsules against the ground)."""
@@ -81,9 +84,11 @@ def fit_robot(robot: str, quick: bool = False, only: list[str] | None = None,
     source = SOURCES[robot]
     meshes = collision_triangles(source)
     children = child_joint_origins(source)
-    maxfev, grid = (300, 0.012) if quick else (1500, 0.008)
-    out = CAPSULE_DIR / f"{robot}.json"
-    old = json.loads(out.read_text()) if out.exists() else {"links": {}, "report": []}
+    fev, grid = (300, 0.012) if quick else (1500, 0.008)
+    maxfev = maxfev or fev
+    src = CAPSULE_DIR / f"{robot}.json"
+    out = out or src
+    old = json.loads(src.read_text()) if src.exists() else {"links": {}, "report": []}
     table: dict[str, list] = dict(old["links"])
     lines: dict[str, list[str]] = {}
     current = ""
@@ -147,9 +152,17 @@ def fit_xarm7(mesh_dir: Path, only: list[str]) -> None:
 def main() -> None:
     args = sys.argv[1:]
     if args and args[0] == "--robot":
+        opts = {}
+        for key in ("--maxfev", "--out"):
+            if key in args:
+                k = args.index(key)
+                opts[key] = args[k + 1]
+                del args[k:k + 2]
         links = [a for a in args[2:] if not a.startswith("--")]
         fit_robot(args[1], quick="--quick" in args, only=links or None,
-                  radii_only="--radii-only" in args)
+                  radii_only="--radii-only" in args,
+                  maxfev=int(opts["--maxfev"]) if "--maxfev" in opts else None,
+                  out=Path(opts["--out"]) if "--out" in opts else None)
         return
     here = Path(__file__).resolve().parents[1]
     mesh_dir = Path(args[0]) if args else here / "src" / "smmdesign" / "robot" / "meshes" / "xarm7"

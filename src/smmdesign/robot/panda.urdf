@@ -16,21 +16,9 @@
       </material>
     </visual>
     <collision>
-      <origin xyz="-0.0932 -0.0223 0.024650000000000002" rpy="0.0 1.3351655470896606 -0.978944627552631" />
+      <origin xyz="-0.0297 -0.0005 0.0348" rpy="0.0 0.9907969171783538 0.0038313988765878433" />
       <geometry>
-        <capsule radius="0.0699" length="0.0741037785811223" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0004499999999999999 -0.0017000000000000001 0.1261" rpy="0.0 1.5707963267948966 -1.7791848477654897" />
-      <geometry>
-        <capsule radius="0.0608" length="0.09812283118622292" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.03005 0.006950000000000001 0.003" rpy="0.0 1.6219271922085112 -1.6549696753710617" />
-      <geometry>
-        <capsule radius="0.0461" length="0.13696327975044992" />
+        <capsule radius="0.1094" length="0.06240608944646348" />
       </geometry>
     </collision>
   </link>
@@ -47,21 +35,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="-0.0002500000000000002 -0.0327 0.02645" rpy="0.0 1.5417605892159554 0.11135447388477715" />
+      <origin xyz="-0.00055 -0.012799999999999999 -0.0875" rpy="0.0 3.0125596254326688 1.6014884401649152" />
       <geometry>
-        <capsule radius="0.0474" length="0.07922386004228776" />
+        <capsule radius="0.0668" length="0.17727371491566368" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0019499999999999995 -0.09985 0.01125" rpy="0.0 1.5882109893122824 -0.02438540917271827" />
+      <origin xyz="-0.0006 -0.03715 -0.08474999999999999" rpy="0.0 2.6555026964766295 1.586264706226165" />
       <geometry>
-        <capsule radius="0.045" length="0.028712889091834694" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0033 0.00445 -0.1585" rpy="0.0 3.119537406896278 1.5707963267948966" />
-      <geometry>
-        <capsule radius="0.0705" length="0.0136033084211158" />
+        <capsule radius="0.0669" length="0.19374183853778204" />
       </geometry>
     </collision>
   </link>
@@ -78,15 +60,9 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="0.00055 0.0033 0.043800000000000006" rpy="0.0 0.005240578878171558 -0.5880026035475668" />
+      <origin xyz="-0.0003 -0.06535 0.0308" rpy="0.0 1.899818802233253 -1.5707963267948966" />
       <geometry>
-        <capsule radius="0.0601" length="0.06880094476095514" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0006000000000000001 -0.15775 -0.005549999999999999" rpy="0.0 1.1883921960634811 -1.5634163869762236" />
-      <geometry>
-        <capsule radius="0.0642" length="0.029210614509112963" />
+        <capsule radius="0.0796" length="0.169597435122115" />
       </geometry>
     </collision>
   </link>
@@ -105,15 +81,9 @@
       </material>
     </visual>
     <collision>
-      <origin xyz="0.00055 -0.00165 -0.0843" rpy="0.0 0.08413741920137675 -2.5213431676069717" />
+      <origin xyz="0.03735 0.020249999999999997 -0.03735" rpy="0.0 0.9875638364313623 0.4860115830461766" />
       <geometry>
-        <capsule radius="0.0692" length="0.010236210236215341" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.08765 0.04145 0.005350000000000001" rpy="0.0 1.53888779911067 -1.5339579630091142" />
-      <geometry>
-        <capsule radius="0.0619" length="0.040748374200696644" />
+        <capsule radius="0.0838" length="0.09823415902831356" />
       </geometry>
     </collision>
   </link>
@@ -130,15 +100,9 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="-0.08175 0.08485000000000001 0.00025" rpy="0.0 1.5651618458469814 -1.497481638691626" />
+      <origin xyz="-0.0417 0.04215 0.0212" rpy="0.0 1.2070516239359506 -0.7734184687171057" />
       <geometry>
-        <capsule radius="0.0674" length="0.017747957628978052" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="4.9999999999999914e-05 0.004 0.03365" rpy="0.0 0.06904659021947743 -0.23783592745745086" />
-      <geometry>
-        <capsule radius="0.0646" length="0.04921727339054857" />
+        <capsule radius="0.08" length="0.10737080608806103" />
       </geometry>
     </collision>
   </link>
@@ -155,15 +119,9 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="-0.0 0.06420000000000001 0.0020499999999999997" rpy="0.0 1.606987414097833 1.5707963267948966" />
+      <origin xyz="0.0009499999999999999 0.0369 -0.11800000000000001" rpy="0.0 0.22919602418822255 1.5836632637316281" />
       <geometry>
-        <capsule radius="0.0557" length="0.058038004789965" />
-      </geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.00215 0.03645 -0.23015" rpy="0.0 1.74877128979695 -1.5117179754659422" />
-      <geometry>
-        <capsule radius="0.0637" length="0.07399587826358979" />
+        <capsule radius="0.0729" length="0.23946208468147936" />
       </geometry>
     </collision>
   </link>
@@ -180,15 +138,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="0.04425 -0.00605 0.004050000000000001" rpy="0.0 1.6565724434855686 -0.20352776506867304" />
+      <origin xyz="0.04725 -0.0035499999999999998 0.004050000000000001" rpy="0.0 1.6635876675100691 -0.15898940700188077" />
       <geometry>
-        <capsule radius="0.0615" length="0.08987875166022279" />
+        <capsule radius="0.0643" length="0.08310108302543355" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.08345 0.04795 9.999999999999994e-05" rpy="0.0 1.7223873988767286 -0.08028681528301666" />
+      <origin xyz="0.0827 0.04875 5.000000000000002e-05" rpy="0.0 1.7111485848428643 -0.018113960611433718" />
       <geometry>
-        <capsule radius="0.0519" length="0.02648811054039151" />
+        <capsule radius="0.0491" length="0.027878665678256555" />
       </geometry>
     </collision>
   </link>
@@ -205,15 +163,15 @@
       <material name="panda_white" />
     </visual>
     <collision>
-      <origin xyz="0.0002 -0.0029500000000000004 0.0775" rpy="0.0 1.5707963267948966 -1.6635526469830404" />
+      <origin xyz="-0.0002000000000000001 -5.000000000000013e-05 0.0775" rpy="0.0 1.5707963267948966 0.8017901377054535" />
       <geometry>
-        <capsule radius="0.0558" length="0.004318564576337836" />
+        <capsule radius="0.0543" length="0.012941792766073795" />
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.0597 0.0577 0.08665" rpy="0.0 1.5691168582612525 -0.7972740896090496" />
+      <origin xyz="0.04445 0.0414 0.0772" rpy="0.0 1.5707963267948966 -0.9453112865556674" />
       <geometry>
-        <capsule radius="0.0144" length="0.05954267377268173" />
+        <capsule radius="0.0509" length="0.015542522317822166" />
       </geometry>
     </collision>
   </link>
