@@ -19,7 +19,7 @@ import pytest
 TOOLS = Path(__file__).resolve().parents[1] / "tools"
 N = 1500
 SEED = 7  # not the tool's seed: a fresh sample
-CONSERVATIVE_MAX = {"panda": 0.48, "iiwa7": 0.016, "xarm7": 0.052}
+CONSERVATIVE_MAX = {"panda": 0.46, "iiwa7": 0.016, "xarm7": 0.052}
 
 
 @pytest.fixture(scope="module")
