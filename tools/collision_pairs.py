@@ -176,7 +176,8 @@ def srdf_text(robot: str, report: PairReport, note: str, geometry: str) -> str:
              "configurations (numpy default_rng(seed)); collision = triangles intersect,",
              f"  geometry = {geometry} (tools/mesh_collision.py);",
              "  pairs in collision in >= "
-             f"{ALWAYS_FRACTION:.0%} of the samples: Always, in none: Never.",
+             f"{ALWAYS_FRACTION:.0%} of the samples: Always, in none: Never; pairs in collision",
+             "  at the default configuration are sampled like the others (no Default rule).",
              "  Collision counts per pair (i-j: count, reason; - = not sampled):"]
     for (i, j), c in report.counts.items():
         lines.append(f"    {names[i]} - {names[j]}: {'-' if c < 0 else c}, "
