@@ -9,6 +9,10 @@ latency-wait: 60                 # seconds to wait for outputs on a shared file 
 rerun-incomplete: true           # redo jobs whose outputs an interrupted run left incomplete
 retries: 1                       # resubmit a failed job once (e.g. preempted nodes)
 printshellcmds: true
+# Job states from squeue, which lists a finished job for the cluster's MinJobAge (default 300 s);
+# the plugin switches to sacct by itself when MinJobAge is shorter than 3 status intervals.
+# squeue needs no accounting database (sacct fails without slurmdbd).
+slurm-status-command: squeue
 
 default-resources:
   # slurm_account: "my_account"  # uncomment when your cluster requires an account
