@@ -1,8 +1,8 @@
 """The cluster path: the tiny study through profiles/slurm on a real (one-node) SLURM cluster.
 
-The study's test is marked ``cluster`` and deselected by default (pyproject's addopts); `.ci/run` starts the cluster
-with tools/slurm/start_local_cluster.sh and runs ``pytest -m cluster``. Without a cluster the
-test fails and says so.
+The study's test is marked ``cluster`` and deselected by default (pyproject's addopts); `.ci/run`
+starts the cluster with tools/slurm/start_local_cluster.sh and runs ``pytest -m cluster``.
+Without a cluster that test fails and says so.
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+
 from test_workflow import ROOT, SNAKEMAKE, _copy_workflow
 
 PROFILE = ROOT / "profiles" / "slurm" / "config.yaml"

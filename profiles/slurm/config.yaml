@@ -1,8 +1,9 @@
-# Run the study on a SLURM cluster through snakemake-executor-plugin-slurm:
-#   pip install snakemake-executor-plugin-slurm
+# Run the study on a SLURM cluster through snakemake-executor-plugin-slurm (environment.txt):
 #   snakemake --profile profiles/slurm                 # the paper's study
 #   snakemake --profile profiles/slurm -n              # dry run: what would be submitted
-# Every rule becomes one sbatch job; Snakemake itself stays on the login node (use tmux/screen).
+#   snakemake --profile profiles/slurm --configfile config/landscape_full.yaml   # whole grid
+# Every rule but the workflow's localrules becomes one sbatch job; Snakemake itself stays on the
+# login node (use tmux/screen). docs/cluster.md: the set-up, a one-node test cluster, timings.
 executor: slurm
 jobs: 60                         # jobs queued or running at once
 latency-wait: 60                 # seconds to wait for outputs on a shared file system
@@ -20,7 +21,7 @@ default-resources:
   runtime: 30                    # wall time per job [min]
   mem_mb: 4000                   # memory per job [MB]
 
-set-threads:
+set-threads:                     # at most the CPUs of one node (sbatch refuses more)
   optimize: 20                   # PSO evaluates particles in parallel: the paper used 20 cores
   pso_run: 20
 
@@ -37,7 +38,7 @@ set-resources:
     runtime: 1440
     mem_mb: 16000
   landscape_shard:
-    runtime: 60                  # 18,200 designs per shard of config/landscape_full.yaml
-    mem_mb: 2000
+    runtime: 180                 # 18,206 designs per shard of config/landscape_full.yaml: about
+    mem_mb: 2000                 # 11 min in the paper's model, 2-5 times more in the full model
   fidelity_job:
     runtime: 30
