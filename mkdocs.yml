@@ -1,0 +1,71 @@
+site_name: smmdesign
+site_description: Where to mount robot arms, scored on exact self-motion manifolds (Guri & Kantor).
+repo_name: smmdesign
+docs_dir: docs
+site_dir: site
+strict: true
+# Offline build: no plugin that fetches, no remote fonts, no analytics.
+theme:
+  name: material
+  font: false
+  features:
+    - navigation.sections
+    - navigation.top
+    - content.code.copy
+    - toc.follow
+  palette:
+    scheme: default
+    primary: teal
+hooks:
+  - tools/docs_config_reference.py
+plugins:
+  - search
+  - mkdocstrings:
+      default_handler: python
+      handlers:
+        python:
+          paths: [src]
+          options:
+            docstring_style: google
+            show_source: false
+            show_root_heading: true
+            show_submodules: false
+            members_order: source
+            filters: ["!^_"]
+            heading_level: 2
+            # Google-style "a, b: ..." groups several parameters in one entry.
+            docstring_options: {warn_unknown_params: false, warn_missing_types: false}
+markdown_extensions:
+  - admonition
+  - attr_list
+  - md_in_html
+  - tables
+  - toc:
+      permalink: true
+  - pymdownx.details
+  - pymdownx.superfences
+  - pymdownx.highlight
+  # Tables copied from a run (docs/table.md, arms.md, landscape.md, fidelity.md) are included
+  # into the pages, so that refreshing them is a plain copy.
+  - pymdownx.snippets:
+      base_path: [docs]
+      check_paths: true
+# The copied tables are snippets, not pages.
+exclude_docs: |
+  /table.md
+  /arms.md
+  /landscape.md
+  /fidelity.md
+nav:
+  - Home: index.md
+  - Getting started: getting-started.md
+  - The method: method.md
+  - Configuration: configuration.md
+  - Workflow and outputs: workflow.md
+  - File layouts: layouts.md
+  - Your own application: extending.md
+  - Results: results.md
+  - Performance: performance.md
+  - Fidelity: fidelity-study.md
+  - Architecture: architecture.md
+  - API reference: api.md
