@@ -73,8 +73,8 @@ def _bounds(node: dict[str, Any], name: str = "value") -> list[str]:
         if lo is not None and lo == hi:
             parts.append(f"exactly {lo} items")
         else:
-            parts += [f"at least {lo} items"] if lo is not None else []
-            parts += [f"at most {hi} items"] if hi is not None else []
+            parts += [f"at least {lo} item{'s' * (lo != 1)}"] if lo is not None else []
+            parts += [f"at most {hi} item{'s' * (hi != 1)}"] if hi is not None else []
     if node.get("uniqueItems"):
         parts.append("no repeats")
     if "pattern" in node:
@@ -114,7 +114,7 @@ def _rows(node: dict[str, Any], key: str, root: dict[str, Any], rows: list[dict[
     else:
         default = "required" if node.get("_required") else "—"
     rows.append({"key": f"`{key}`", "type": _type_of(node), "default": default,
-                 "allowed": _allowed(node, root), "description": node.get("description", "")})
+                 "allowed": _allowed(node, root), "description": node.get("description", "—")})
     for branch in node.get("oneOf", []):
         if "properties" in _resolve(branch, root):
             _children(_resolve(branch, root), key, root, rows, long_defaults)
