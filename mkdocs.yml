@@ -16,6 +16,8 @@ theme:
   palette:
     scheme: default
     primary: teal
+extra_css:
+  - stylesheets/extra.css
 hooks:
   - tools/docs_config_reference.py
 plugins:
@@ -68,4 +70,16 @@ nav:
   - Performance: performance.md
   - Fidelity: fidelity-study.md
   - Architecture: architecture.md
-  - API reference: api.md
+  - API reference:
+      - Overview: api/index.md
+      - api/robot.md
+      - api/environment.md
+      - api/task.md
+      - api/design.md
+      - api/smm.md
+      - api/metric.md
+      - api/optimize.md
+      - api/evaluate.md
+      - api/fidelity.md
+      - api/render.md
+      - api/plots.md
