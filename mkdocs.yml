@@ -20,6 +20,7 @@ extra_css:
   - stylesheets/extra.css
 hooks:
   - tools/docs_config_reference.py
+  - tools/docs_include_tables.py
 plugins:
   - search
   - mkdocstrings:
@@ -47,12 +48,7 @@ markdown_extensions:
   - pymdownx.details
   - pymdownx.superfences
   - pymdownx.highlight
-  # Tables copied from a run (docs/table.md, arms.md, landscape.md, fidelity.md) are included
-  # into the pages, so that refreshing them is a plain copy.
-  - pymdownx.snippets:
-      base_path: [docs]
-      check_paths: true
-# The copied tables are snippets, not pages.
+# Tables copied from a run, included into the pages by tools/docs_include_tables.py.
 exclude_docs: |
   /table.md
   /arms.md
