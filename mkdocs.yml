@@ -1,6 +1,5 @@
 site_name: smmdesign
 site_description: Where to mount robot arms, scored on exact self-motion manifolds (Guri & Kantor).
-repo_name: smmdesign
 docs_dir: docs
 site_dir: site
 strict: true
