@@ -1,4 +1,4 @@
-# smmdesign study: the paper's experiment (Guri & Kantor; DESIGN.md section 6).
+# smmdesign study: the paper's experiment (Guri & Kantor; docs/method.md).
 # Every key is optional: a missing key takes the default of
 # workflow/schemas/config.schema.yaml, which is also where each key is described.
 # Lengths in metres; angles in degrees where the key ends in _deg, else radians.
@@ -23,7 +23,7 @@ environment:
     center: [1.0, 0.0, 0.0]       # centre of its footprint [m]
     height: 0.8                   # h, plant height [m]
     height_is: full_axis          # h is the ellipse's full major axis (ridge h/2 tall, as w is
-                                  #   the full width; README "Fidelity") or semi_axis (h tall)
+                                  #   the full width; docs: fidelity study) or semi_axis (h tall)
     width: 0.6                    # w, full width at the ground [m]
     length: 0.6                   # l, extent along y, y in [-l/2, l/2] around the centre [m]
   # canopy_collision: shoulders   # out of the ridge: shoulders (paper) | links | none

@@ -1,4 +1,4 @@
-"""One table comparing the studies of several arms (dev script; the README's three-arm table).
+"""One table comparing the studies of several arms (dev script; docs/arms.md).
 
 For each results folder (a full run of config/config.yaml, config/panda.yaml, config/iiwa.yaml):
 - the optimizer study's MD runs at its largest budget (results/optimization/runs.csv, scored in

@@ -1,4 +1,4 @@
-"""Write src/smmdesign/robot/xarm7.urdf: xArm7 kinematics (DESIGN.md §3) with capsule collisions.
+"""Write src/smmdesign/robot/xarm7.urdf: xArm7 kinematics (docs/method.md) with capsule collisions.
 
 The URDF is the model's single source of truth; this script only keeps its numbers in one table.
 Visual shapes are the official xArm7 meshes (UFACTORY xarm_ros, BSD; licence beside them in

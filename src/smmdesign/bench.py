@@ -157,7 +157,7 @@ def _packaged_arm_speed(name: str, n_targets: int, rng: np.random.Generator
 
 
 def run(quick: bool = False) -> dict[str, Any]:
-    """All measurements as a dict (keys documented in the README)."""
+    """All measurements as a dict (keys documented in docs/performance.md)."""
     import numba
 
     env = Environment()

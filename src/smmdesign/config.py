@@ -166,7 +166,8 @@ def _semantic_errors(cfg: dict[str, Any]) -> list[str]:
         else:
             out += [f"config field 'robot.urdf': {urdf!r} {problem}"
                     for problem in urdf_problems(urdf)]
-    try:  # what the jobs' robot settings refuse, e.g. the xArm tools on another arm
+    # what the jobs' robot settings refuse, e.g. default tools on an arm whose description has none
+    try:
         RobotSettings.from_config(cfg["robot"])
     except ConfigError as exc:
         out.append(str(exc))

@@ -8,10 +8,10 @@ B0, +y, reaches P_i and arm 1 at B1, −y, reaches C_i; `metric.pepper_arm` = 1 
 arms); success rate = fraction of pairs where every arm's feasible set is non-empty. With
 `metric.arm_arm` on, a pair succeeds only when some pair of feasible configurations of the two
 arms has them apart, and the criteria are the paired ones, M_pair and MD_pair
-(smm/arm_arm.py); off reproduces the paper.
+(smm/pairing/arm_arm.py); off reproduces the paper.
 
 Example:
-    >>> model = StudyModel.from_config({"robot": {"name": "xarm7"}, "metric": {"arm_arm": False}})
+    >>> model = StudyModel.from_config({"robot": {"name": "panda", "tools": None}})
     >>> ev = model.evaluate(np.array([0.3, 0.2, 0.5, 90.0, 25.0]), tasks)  # doctest: +SKIP
     >>> ev.success_rate, ev.md  # doctest: +SKIP
 

@@ -33,7 +33,7 @@ def tiny(tiny_smm_cache):
 def test_meshes_are_the_packaged_stl_files_and_decimation_keeps_their_extent():
     meshes = link_meshes(default_urdf(), cell=0.0)
     assert len(meshes) == 8 and all(m is not None for m in meshes)
-    # DESIGN.md §3: link 4's mesh bounding box [m] (independent numbers, 1 mm rounding).
+    # The official xArm7 meshes: link 4's bounding box [m] (independent numbers, 1 mm rounding).
     v, f = meshes[4]  # type: ignore[misc]
     np.testing.assert_allclose(v.min(axis=0), [-0.043, -0.169, -0.042], atol=1e-3)
     np.testing.assert_allclose(v.max(axis=0), [0.120, 0.043, 0.107], atol=1e-3)

@@ -1,4 +1,4 @@
-"""Numpy kinematics against PyBullet on random configurations (tolerances from the issue)."""
+"""Numpy kinematics against PyBullet on random configurations (tolerances stated per test)."""
 
 import numpy as np
 import pytest

@@ -134,7 +134,7 @@ def test_smm_reproduces_poses_and_finds_the_generating_configuration(arm):
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ["panda", "iiwa7"])
 def test_smm_finds_300_generating_configurations(name):
-    """The issue's proof per robot on 300 poses; the FK check on every 10th sample (every sample
+    """The completeness proof per arm on 300 poses; the FK check on every 10th sample (every sample
     of 30 poses: the test above). The xArm7's: tests/smm/closed_form/test_closed_form.py (500
     configurations, within 0.02 rad) and tests/smm/continuation/test_continuation.py (300
     poses, traced samples reproduce them)."""
@@ -144,7 +144,7 @@ def test_smm_finds_300_generating_configurations(name):
 def test_named_robots_and_their_defaults():
     xarm = load_robot("xarm7")
     assert xarm.name == "xarm7" and np.array_equal(xarm.tool_offset, [0.0, 0.0, 0.172])
-    assert xarm.self_collision_pairs == XARM7_PAIRS  # DESIGN.md §3
+    assert xarm.self_collision_pairs == XARM7_PAIRS  # MoveIt's SRDF for the xArm7
     assert xarm.circular.tolist() == [True, False, True, False, True, False, True]
     old = load_xarm7(tool_offset=(0.0, 0.0, 0.172))
     for field in ("joint_limits", "parent_to_joint", "tool_offset"):

@@ -21,7 +21,7 @@ from smmdesign.smm.segment_distance import segment_distance
 LINKS = ["link_base"] + [f"link{i}" for i in range(1, 8)]
 MESH_DIR = mesh_dir("xarm7")  # the official meshes, shipped inside the package
 
-# DESIGN.md §3: joint origin xyz [m], roll [rad], limits [rad].
+# The official xArm7 description: joint origin xyz [m], roll [rad], limits [rad].
 JOINT_TABLE = [
     ((0.0, 0.0, 0.267), 0.0, (-2 * math.pi, 2 * math.pi)),
     ((0.0, 0.0, 0.0), -math.pi / 2, (-2.059, 2.0944)),
@@ -31,7 +31,7 @@ JOINT_TABLE = [
     ((0.0, 0.0, 0.0), math.pi / 2, (-1.69297, math.pi)),
     ((0.076, 0.097, 0.0), -math.pi / 2, (-2 * math.pi, 2 * math.pi)),
 ]
-# Self-collision pairs kept by MoveIt's SRDF (DESIGN.md §3), base = 0.
+# Self-collision pairs kept by MoveIt's SRDF (the official xArm7 description), base = 0.
 PAIRS = [(0, 4), (0, 5), (0, 6), (0, 7), (1, 5), (1, 6), (1, 7), (2, 4), (2, 5), (2, 6), (2, 7)]
 # Bbox sides that face the neighbouring link (perpendicular to a joint axis) or, for the base's
 # -z, the mounting plate: the capsules' round ends may protrude there, into volume that is taken.
@@ -76,7 +76,7 @@ def _link_capsules(robot, link: int) -> tuple[np.ndarray, np.ndarray, np.ndarray
     return robot.capsules.a[sel], robot.capsules.b[sel], robot.capsules.radius[sel]
 
 
-# Visual mesh bounding boxes [m] in each link frame, DESIGN.md §3 (rounded to 1 mm there).
+# Visual mesh bounding boxes [m] in each link frame, of the official xArm7 meshes (1 mm rounding).
 MESH_BBOX = {
     "link_base": ((-0.092, 0.063), (-0.063, 0.063), (0.0, 0.155)),
     "link1": ((-0.048, 0.048), (-0.057, 0.075), (-0.112, 0.048)),
@@ -97,7 +97,7 @@ def test_packaged_meshes_are_the_official_ones(meshes) -> None:
     assert "UFACTORY" in licence and "Redistribution and use in source and binary forms" in licence
     assert read_stl_vertices(MESH_DIR / "end_tool.stl").shape[0] > 0
     for i, name in enumerate(LINKS):
-        # DESIGN.md rounds to 1 mm: the files' boxes agree to half a millimetre (plus float32).
+        # The table rounds to 1 mm: the files' boxes agree to half a millimetre (plus float32).
         box = np.stack([meshes[i].min(axis=0), meshes[i].max(axis=0)], axis=1)
         assert np.abs(box - np.array(MESH_BBOX[name])).max() <= 5e-4 + 1e-6, name
 

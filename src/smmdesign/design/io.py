@@ -1,4 +1,5 @@
-"""Design files `results/designs/{method}.json` (DESIGN.md §2): write atomically, read validated.
+"""Design files `results/designs/{method}.json` (docs/layouts.md): written atomically, read
+validated.
 
 Keys: `method`, `rho` = {field: value} over the fields of the design's parameterization (the
 paper's: x, y, z [m], pitch_deg, camber_deg [deg]), `parameterization` (its name; files without

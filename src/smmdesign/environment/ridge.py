@@ -1,4 +1,4 @@
-"""The ridge canopy: a semi-elliptic cylinder (paper Sec. IV, DESIGN.md Sec. 6)."""
+"""The ridge canopy: a semi-elliptic cylinder (paper Sec. IV)."""
 
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
 """Criterion stage: dexterity of the feasible set U of each target's self-motion manifold.
 
 M(U) = max over U of μ; MD(U) = (1/|U|) ∫_U μ ds with ds the joint-space arc length; both 0
-for an empty U (DESIGN.md §5).
+for an empty U.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """The self-motion manifold itself: joint-space plots of one pair's SMMs and a ghost render.
 
-Input is the per-design SMM cache (`smmdesign.smm.cache`, README "HDF5 layouts"). Samples of a
+Input is the per-design SMM cache (`smmdesign.smm.cache`, docs/layouts.md). Samples of a
 component are stored by (branch, q7); to plot them against arc length they are put in curve
 order by chaining the pieces of each branch (joint-space distances, circular joints modulo 2π).
 """

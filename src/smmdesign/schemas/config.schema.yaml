@@ -3,7 +3,7 @@ title: smmdesign study configuration
 description: >
   Configuration of the smmdesign study (Guri & Kantor): robot, environment, task generator,
   self-motion-manifold resolution, design search space, optimizers and pictures. Every key has a
-  default (the paper's setting, DESIGN.md section 6); a config file only lists what it changes.
+  default (the paper's setting); a config file only lists what it changes.
   Lengths in metres, angles in degrees where the key ends in _deg, else radians.
 type: object
 additionalProperties: false
@@ -162,7 +162,7 @@ properties:
               How the paper's h is read: semi_axis (h is the vertical semi-axis, the ridge is h
               tall) or full_axis (h is the full major axis of the ellipse, as w is the full minor
               axis, so the ridge is h/2 tall; the default, the reading closest to the paper's
-              Table 1, see the README's fidelity section). Applies to the canopy obstacle and
+              Table 1, see the docs' fidelity study). Applies to the canopy obstacle and
               the task sampler alike.
             enum: [semi_axis, full_axis]
             default: full_axis

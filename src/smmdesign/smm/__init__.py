@@ -1,7 +1,8 @@
-"""Self-motion manifolds: Generate (the xArm7 closed form, closed_form/, or numerical
-continuation for any 7-revolute chain, continuation/), the Filter stage (filter/), arm–arm
-pairing (pairing/), SMM caches; shared here: the Generator interface (generate.py), the SMM and
-its computation (compute.py), the backend (backend.py), angles and segment distances."""
+"""Self-motion manifolds: Generate (a closed form where the arm's structure has one,
+closed_form/, or numerical continuation for any 7-revolute chain, continuation/), the Filter
+stage (filter/), arm–arm pairing (pairing/), SMM caches; shared here: the Generator interface
+(generate.py), the SMM and its computation (compute.py), the backend (backend.py), angles and
+segment distances."""
 
 from smmdesign.smm.backend import BACKENDS, Backend, default_backend, select_backend
 from smmdesign.smm.cache import SmmCacheArm, read_smm_cache, write_smm_cache

@@ -1,6 +1,6 @@
 """The per-design SMM cache (HDF5): every sample of every target for both arms.
 
-Layout (see README, "HDF5 layouts"):
+Layout (also in docs/layouts.md):
   /            attrs: kind="smm_cache", schema_version, package_version, design (5,),
                design_fields, step_deg, max_gap_rad, robot_model_hash, tool_offset,
                robot_name, circular_joints (7,) bool (Robot.circular), n_targets,

@@ -117,7 +117,7 @@ def test_continuation_agrees_with_closed_form(robot_tool):
     """300 random reachable poses (FK of in-limit configurations) of the xArm7, in 3 batches
     (bounded memory).
 
-    Tolerances (issue 12): every closed-form sample within 0.03 rad (max-norm, mod 2π) of a
+    Tolerances: every closed-form sample within 0.03 rad (max-norm, mod 2π) of a
     traced sample and vice versa on >= 99 % of the poses; component counts equal on >= 99 %;
     MD (same Filter and Criterion) within 0.5 % on >= 99 %; every traced sample reproduces its
     pose to 1e-9 (max-abs over the 3x4 pose matrix).

@@ -1,4 +1,4 @@
-"""Arm–arm collision between the two arms' feasible sets (issue 13).
+"""Arm–arm collision between the two arms' feasible sets.
 
 For target pair i, U_P (arm 0's feasible samples for P_i) and U_C (arm 1's for C_i) are put in
 the world frame through the base poses; sample pair (q0, q1) is compatible (c_ij = 1) when no
