@@ -12,7 +12,10 @@ _WARM = pytest.StashKey[subprocess.Popen]()
 
 
 def pytest_sessionstart(session: pytest.Session) -> None:
-    """Compile the kernels ahead on the core the tests leave idle (tests/warm_kernels.py)."""
+    """Compile the kernels ahead (tests/warm_kernels.py) while the first tests run; once per
+    session, in the controller (not in pytest-xdist's workers)."""
+    if hasattr(session.config, "workerinput"):
+        return
     script = Path(__file__).with_name("warm_kernels.py")
     session.config.stash[_WARM] = subprocess.Popen(
         [sys.executable, str(script)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
