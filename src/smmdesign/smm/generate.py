@@ -94,19 +94,23 @@ class ContinuationGenerator:
     wrap_low: np.ndarray  # (7,) lower end of each joint's representative interval
     settings: ContinuationSettings = ContinuationSettings()
     name: str = "continuation"
+    joint_limits: np.ndarray | None = None  # (7, 2) [rad]: crossings become samples
 
     @staticmethod
     def from_robot(robot: Robot, settings: ContinuationSettings | None = None
                    ) -> ContinuationGenerator:
-        """The tracer of `robot`'s chain, angles wrapped as wrap_low_of(joint_limits)."""
+        """The tracer of `robot`'s chain, angles wrapped as wrap_low_of(joint_limits), a
+        sample wherever a curve crosses a joint limit."""
         return ContinuationGenerator(robot.parent_to_joint.copy(),
                                      wrap_low_of(robot.joint_limits),
-                                     settings if settings is not None else ContinuationSettings())
+                                     settings if settings is not None else ContinuationSettings(),
+                                     joint_limits=robot.joint_limits.copy())
 
     def generate(self, flange_in_base: np.ndarray, max_gap_rad: float,
                  backend: Backend) -> LinkedSamples:
         """Trace (compiled for both backends: the tracer has no numpy twin)."""
-        res = trace_smm(self.parent_to_joint, flange_in_base, max_gap_rad, self.settings)
+        res = trace_smm(self.parent_to_joint, flange_in_base, max_gap_rad, self.settings,
+                        self.joint_limits)
         return LinkedSamples(q=wrap_angles(res.q, self.wrap_low), target=res.target,
                              branch=np.minimum(res.curve, 127).astype(np.int8),
                              component=res.component, arc_weight=res.arc_weight)

@@ -24,6 +24,7 @@ from smmdesign.smm.continuation.curve_kernel import (
     dls_ik,
     trace_curve,
 )
+from smmdesign.smm.continuation.limit_kernel import bounded_joints, limit_crossings
 
 _MAX_SPAWN = 64  # starting points queued next to branch points, per component
 
@@ -110,8 +111,20 @@ def _trace_target(frames: np.ndarray, target: np.ndarray, seeds: np.ndarray, max
 
 
 @njit(cache=True, error_model="numpy")
+def _reserve(out_q: np.ndarray, out_i: np.ndarray, out_w: np.ndarray, k: int, need: int
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:  # pragma: no cover - compiled
+    """The output buffers with room for k + need rows (grown by doubling, first k kept)."""
+    if k + need <= out_w.shape[0]:
+        return out_q, out_i, out_w
+    cap = max(2 * out_w.shape[0], k + need)
+    q2, i2, w2 = np.empty((cap, 7)), np.empty((cap, 3), dtype=np.int64), np.empty(cap)
+    q2[:k], i2[:k], w2[:k] = out_q[:k], out_i[:k], out_w[:k]
+    return q2, i2, w2
+
+
+@njit(cache=True, error_model="numpy")
 def continuation_kernel(flange: np.ndarray, frames: np.ndarray, seeds: np.ndarray,
-                        max_gap: float, params: np.ndarray
+                        max_gap: float, params: np.ndarray, limits: np.ndarray
                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray,
                                    np.ndarray]:  # pragma: no cover - compiled
     """Traced SMMs of flange poses (m, 4, 4) of the chain `frames` (7, 4, 4).
@@ -120,40 +133,57 @@ def continuation_kernel(flange: np.ndarray, frames: np.ndarray, seeds: np.ndarra
         seeds: Starting configurations of the IK rounds, (rounds, per_round, 7), the same
             for every target.
         params: continuation.ContinuationSettings.packed.
+        limits: Joint limits (7, 2) [rad]: where an edge of a curve crosses one, the crossing
+            is inserted as a sample (limit_kernel.py); rows [-π, π] insert nothing.
 
     Returns:
         q (K, 7) (unwrapped), target (K,), curve (K,) and component (K,) per target, in
-        trace order, arc weight (K,): half the lengths of the incident edges, and the
-        per-target statistics (m, 5) (columns S_*).
+        trace order, arc weight (K,): half the lengths of the incident edges (an edge split
+        by inserted samples in proportion to their chord fractions, so that a curve's
+        weights sum to the length of its traced polygon), and the per-target statistics
+        (m, 5) (columns S_*).
     """
     m = flange.shape[0]
+    bounded = bounded_joints(limits)
     stats = np.zeros((m, 5), dtype=np.int64)
     out_q = np.empty((4096, 7))
     out_i = np.empty((4096, 3), dtype=np.int64)
     out_w = np.empty(4096)
+    cross_q, cross_s = np.empty((16, 7)), np.empty(16)
     k = 0
     for t in range(m):
         sq, c_start, c_closed, c_comp, n = _trace_target(frames, flange[t], seeds, max_gap,
                                                          params, stats[t])
-        if k + n > out_w.shape[0]:
-            cap = max(2 * out_w.shape[0], k + n)
-            q2, i2, w2 = np.empty((cap, 7)), np.empty((cap, 3), dtype=np.int64), np.empty(cap)
-            q2[:k], i2[:k], w2[:k] = out_q[:k], out_i[:k], out_w[:k]
-            out_q, out_i, out_w = q2, i2, w2
         for c in range(c_closed.shape[0]):
             lo, hi = c_start[c], c_start[c + 1]
-            for i in range(lo, hi):
-                out_q[k + i] = sq[i]
-                out_i[k + i, 0], out_i[k + i, 1], out_i[k + i, 2] = t, c, c_comp[c]
-                out_w[k + i] = 0.0
-            for i in range(lo, hi - 1):
-                d = 0.5 * _edge(sq, i, i + 1)
-                out_w[k + i] += d
-                out_w[k + i + 1] += d
-            if c_closed[c] and hi - lo > 1:
-                d = 0.5 * _edge(sq, hi - 1, lo)
-                out_w[k + hi - 1] += d
-                out_w[k + lo] += d
-        k += n
+            out_q, out_i, out_w = _reserve(out_q, out_i, out_w, k, 1)
+            first = k
+            out_q[k] = sq[lo]
+            out_i[k, 0], out_i[k, 1], out_i[k, 2] = t, c, c_comp[c]
+            out_w[k] = 0.0
+            k += 1
+            last = hi - lo if c_closed[c] and hi - lo > 1 else hi - lo - 1
+            for e in range(last):  # edge sq[i] -> sq[j] (the closing edge last)
+                i = lo + e
+                j = i + 1 if i + 1 < hi else lo
+                length = _edge(sq, i, j)
+                nc = limit_crossings(frames, flange[t], sq[i], sq[j], limits, bounded,
+                                     params[P_TOL], cross_q, cross_s)
+                out_q, out_i, out_w = _reserve(out_q, out_i, out_w, k, nc + 1)
+                prev, s_prev = k - 1, 0.0
+                for x in range(nc + 1):
+                    s = cross_s[x] if x < nc else 1.0
+                    if x < nc or j != lo:  # a new sample: a crossing, or sq[j]
+                        out_q[k] = cross_q[x] if x < nc else sq[j]
+                        out_i[k, 0], out_i[k, 1], out_i[k, 2] = t, c, c_comp[c]
+                        out_w[k] = 0.0
+                        nxt = k
+                        k += 1
+                    else:  # the closing edge ends at the curve's first sample
+                        nxt = first
+                    half = 0.5 * (s - s_prev) * length
+                    out_w[prev] += half
+                    out_w[nxt] += half
+                    prev, s_prev = nxt, s
     return out_q[:k], out_i[:k, 0].copy(), out_i[:k, 1].copy(), out_i[:k, 2].copy(), \
         out_w[:k], stats

@@ -9,7 +9,9 @@
    `newton_tol`; h is halved until consecutive samples are ≤ max_gap_rad apart and the tangent
    turns by less than acos(cos_turn), and doubled back (≤ 0.95 max_gap_rad) after easy steps.
    The trace ends when it is back within max_gap_rad of its start, heading towards it: a
-   closed loop. No joint limits while tracing (the Filter removes what lies outside them).
+   closed loop. No joint limits while tracing (the Filter removes what lies outside them);
+   afterwards, where an edge crosses a joint limit, the crossing on the manifold is inserted
+   as a sample (limit_kernel.py), so every in-limit arc has its two ends sampled.
 3. Branch points (rank drops of J: the null space becomes 2-D) are detected by a sign change
    of det([J; tᵀ]) between consecutive samples; the other curve through the point is started
    ±2 max_gap_rad off it along the second null direction and traced as part of the component.
@@ -129,7 +131,8 @@ class TraceResult:
 
 
 def trace_smm(parent_to_joint: np.ndarray, flange_in_base: np.ndarray, max_gap_rad: float,
-              settings: ContinuationSettings | None = None) -> TraceResult:
+              settings: ContinuationSettings | None = None,
+              joint_limits: np.ndarray | None = None) -> TraceResult:
     """Trace the self-motion manifolds of flange poses of a serial 7-revolute chain.
 
     Args:
@@ -137,6 +140,9 @@ def trace_smm(parent_to_joint: np.ndarray, flange_in_base: np.ndarray, max_gap_r
         flange_in_base: Flange (link 7) target poses, (M, 4, 4).
         max_gap_rad: Largest max-norm joint-space distance of consecutive samples [rad].
         settings: Tracer settings (defaults when None).
+        joint_limits: Joint limits (7, 2) [rad]; where a curve crosses one, the crossing (on
+            the manifold, LIMIT_MARGIN inside the limit) is a sample, the arc weights of the
+            edge split between its pieces. None: no limits, no samples inserted.
 
     Returns:
         The traced samples of every target.
@@ -151,9 +157,16 @@ def trace_smm(parent_to_joint: np.ndarray, flange_in_base: np.ndarray, max_gap_r
     radius = float(np.linalg.norm(frames[1:, :3, 3], axis=1).sum())
     near = np.linalg.norm(flange[:, :3, 3] - frames[0, :3, 3], axis=1) <= radius + 1e-9
     idx = np.flatnonzero(near)
+    if joint_limits is None:
+        limits = np.tile([-np.pi, np.pi], (7, 1))  # no joint is bounded
+    else:
+        limits = np.asarray(joint_limits, dtype=float)
+        if limits.shape != (7, 2) or not np.all(limits[:, 0] <= limits[:, 1]):
+            raise ConfigError(f"joint_limits must be a (7, 2) array of [lower, upper] with "
+                              f"lower <= upper [rad], got {limits!r}")
     q, target, curve, comp, weight, stats_near = continuation_kernel(
         np.ascontiguousarray(flange[idx]), frames, settings.seeds(), float(max_gap_rad),
-        settings.packed)
+        settings.packed, np.ascontiguousarray(limits))
     stats = np.zeros((flange.shape[0], stats_near.shape[1]), dtype=np.int64)
     stats[idx] = stats_near
     return TraceResult(q=q, target=idx[target], curve=curve, component=comp,
