@@ -55,8 +55,9 @@ def test_a_short_in_limit_arc_gets_its_two_ends(panda, seed):
     q* so narrow that the in-limit arc through q* is ARC = 0.01 rad long (half max_gap; even
     seeds put the window 2π up, so the limits are crossed as wrapped angles): the Filter keeps
     at least two samples within ARC of q*, one at each end of the window (LIMIT_MARGIN inside,
-    within 1e-9 rad), their tool poses equal the target to 1e-9, and each curve's weights sum
-    to the length of the same curve traced without limits (1e-9 rad)."""
+    within 1e-9 rad), their tool poses equal the target to 1e-9, their arc weights sum to ARC
+    (1e-4 rad), and each curve's weights sum to the length of the same curve traced without
+    limits (1e-9 rad)."""
     rng = np.random.default_rng(100 + seed)
     q_star = panda.random_configurations(1, rng)[0]
     t = _null_vector(panda, q_star)
@@ -78,6 +79,8 @@ def test_a_short_in_limit_arc_gets_its_two_ends(panda, seed):
     at_hi = np.abs(inside[near, m] - (limits[m, 1] - LIMIT_MARGIN)) <= 1e-12
     assert at_lo.any() and at_hi.any()
     assert np.abs(arm.fk(inside[near]) - pose).max() <= 1e-9
+    # The in-limit samples stand for the in-limit arc: ARC up to its bow (second order).
+    assert abs(smm.arc_weight[smm.within_limits][near].sum() - ARC) <= 1e-4
 
     flange = panda.link_poses(q_star)[7][None]
     plain = trace_smm(panda.parent_to_joint, flange, MAX_GAP)
@@ -112,7 +115,9 @@ def test_every_in_limit_ik_solution_has_an_in_limit_sample_near(panda):
     """200 random Panda poses (FK of in-limit configurations): every in-limit IK solution
     found by an independent damped least-squares IK from 48 random starts per pose (and the
     generating configuration) has an in-limit sample of the SMM within 0.05 rad (max-norm,
-    mod 2π)."""
+    mod 2π); in fact within 0.6 max_gap: half an edge (≤ max_gap) plus the curve's bow off
+    its chord, which holds only where in-limit arcs end in samples (without the limit samples
+    the worst of these solutions is 0.017 rad from one, with them 0.0095)."""
     rng = np.random.default_rng(19)
     n, starts_per = 200, 48
     q0 = panda.random_configurations(n, rng)
@@ -131,3 +136,4 @@ def test_every_in_limit_ik_solution_has_an_in_limit_sample_near(panda):
     tree = cKDTree(np.c_[np.mod(smm.q[inside], TWO_PI), 10.0 * smm.target[inside]], boxsize=box)
     dist = tree.query(np.c_[np.mod(sol, TWO_PI), 10.0 * sol_target], p=np.inf)[0]
     assert dist.max() <= 0.05, (np.sort(dist)[-5:], sol_target[np.argsort(dist)[-5:]])
+    assert dist.max() <= 0.6 * MAX_GAP, np.sort(dist)[-5:]

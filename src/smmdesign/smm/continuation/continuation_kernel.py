@@ -24,7 +24,11 @@ from smmdesign.smm.continuation.curve_kernel import (
     dls_ik,
     trace_curve,
 )
-from smmdesign.smm.continuation.limit_kernel import bounded_joints, limit_crossings
+from smmdesign.smm.continuation.limit_kernel import (
+    bounded_joints,
+    limit_crossings,
+    midpoint_inside,
+)
 
 _MAX_SPAWN = 64  # starting points queued next to branch points, per component
 
@@ -139,9 +143,10 @@ def continuation_kernel(flange: np.ndarray, frames: np.ndarray, seeds: np.ndarra
     Returns:
         q (K, 7) (unwrapped), target (K,), curve (K,) and component (K,) per target, in
         trace order, arc weight (K,): half the lengths of the incident edges (an edge split
-        by inserted samples in proportion to their chord fractions, so that a curve's
-        weights sum to the length of its traced polygon), and the per-target statistics
-        (m, 5) (columns S_*).
+        by inserted samples in proportion to their chord fractions, a piece outside the
+        limits next to an inserted sample given wholly to its other end; a curve's weights
+        sum to the length of its traced polygon), and the per-target statistics (m, 5)
+        (columns S_*).
     """
     m = flange.shape[0]
     bounded = bounded_joints(limits)
@@ -170,7 +175,7 @@ def continuation_kernel(flange: np.ndarray, frames: np.ndarray, seeds: np.ndarra
                 nc = limit_crossings(frames, flange[t], sq[i], sq[j], limits, bounded,
                                      params[P_TOL], cross_q, cross_s)
                 out_q, out_i, out_w = _reserve(out_q, out_i, out_w, k, nc + 1)
-                prev, s_prev = k - 1, 0.0
+                prev, s_prev, prev_cross = k - 1, 0.0, False
                 for x in range(nc + 1):
                     s = cross_s[x] if x < nc else 1.0
                     if x < nc or j != lo:  # a new sample: a crossing, or sq[j]
@@ -181,9 +186,16 @@ def continuation_kernel(flange: np.ndarray, frames: np.ndarray, seeds: np.ndarra
                         k += 1
                     else:  # the closing edge ends at the curve's first sample
                         nxt = first
-                    half = 0.5 * (s - s_prev) * length
-                    out_w[prev] += half
-                    out_w[nxt] += half
-                    prev, s_prev = nxt, s
+                    piece = (s - s_prev) * length
+                    cross = x < nc
+                    # A piece outside the limits next to a crossing goes to its other end, so
+                    # that the in-limit samples stand for the in-limit length only.
+                    if prev_cross != cross and not midpoint_inside(out_q[prev], out_q[nxt],
+                                                                   limits, bounded):
+                        out_w[nxt if prev_cross else prev] += piece
+                    else:
+                        out_w[prev] += 0.5 * piece
+                        out_w[nxt] += 0.5 * piece
+                    prev, s_prev, prev_cross = nxt, s, cross
     return out_q[:k], out_i[:k, 0].copy(), out_i[:k, 1].copy(), out_i[:k, 2].copy(), \
         out_w[:k], stats

@@ -37,6 +37,20 @@ def bounded_joints(limits: np.ndarray) -> np.ndarray:  # pragma: no cover - comp
 
 
 @njit(cache=True, error_model="numpy")
+def midpoint_inside(qa: np.ndarray, qb: np.ndarray, limits: np.ndarray, bounded: np.ndarray
+                    ) -> bool:  # pragma: no cover - compiled
+    """True where the chord midpoint of qa and qb (mod 2π) is within the limits (7, 2) on every
+    bounded joint (the wrapped angle lo + (x - lo) mod 2π at most hi)."""
+    for m in range(7):
+        if bounded[m]:
+            x = qa[m] + 0.5 * adiff(qb[m], qa[m])
+            lo = limits[m, 0]
+            if lo + (x - lo) % _TWO_PI > limits[m, 1]:
+                return False
+    return True
+
+
+@njit(cache=True, error_model="numpy")
 def _project(frames: np.ndarray, target: np.ndarray, q: np.ndarray, m: int, c: float,
              tol: float, rot: np.ndarray, pos: np.ndarray, jac: np.ndarray, ws: np.ndarray,
              a: np.ndarray, err: np.ndarray, dq: np.ndarray, border: np.ndarray
