@@ -7,6 +7,8 @@ limits are the levels lo + 2πk and hi + 2πk. Each level strictly between the e
 one sample, found by Newton on the bordered system [J; e_mᵀ] Δq = [e; c - q_m] (the tracer's
 corrector with the joint as border) from the chord's point at the level: the pose reaches the
 target to the tracer's tolerance and q_m = c, the level moved `LIMIT_MARGIN` inside.
+An arc that enters and leaves through the same limit between two samples on the same side of
+it (a dip shorter than one edge, both ends outside) is not seen: its ends do not differ in side.
 """
 
 from __future__ import annotations
