@@ -54,6 +54,7 @@ CONTEXT: dict[str, dict[str, Any]] = {
     "baseline.controller.dt": {"damper_gain": 1e-12},
     "baseline.controller.damper_gain": {"dt": 1e-12},
     "tasks.region.z_min": {"z_max": 1e6},
+    "environment.ridge.height": {"height_is": "semi_axis"},  # the full axis halves it
 }
 BOUNDS = ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum")
 

@@ -343,7 +343,8 @@ def test_environment_from_config() -> None:
     assert any(isinstance(o, Ridge) for o in env.shoulder_obstacles())
     np.testing.assert_allclose(filt[1].rotation, rot_z(np.pi / 2)[:3, :3], atol=1e-15)
     default = Environment.from_config({})
-    assert default.ground and default.ridge.height == 0.8 and default.obstacles == ()
+    # the schema's default reads h = 0.8 m as the full axis: the ridge is 0.4 m tall
+    assert default.ground and default.ridge.height == 0.4 and default.obstacles == ()
     assert Environment.from_config({"ground": False}).filter_obstacles() == ()
     np.testing.assert_allclose(translation(np.ones(3))[:3, 3], 1.0)
 

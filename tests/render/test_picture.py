@@ -254,7 +254,7 @@ def test_render_settings_defaults_and_refusals() -> None:
     cfg = default_config()
     assert RenderSettings.from_config(cfg["render"]) == RenderSettings()  # schema = dataclass
     assert (RenderSettings().width, RenderSettings().height) == (1600, 1200)  # documented
-    with pytest.raises(ConfigError, match=r"render.ghosts must be an integer in \[1, 32\]"):
+    with pytest.raises(ConfigError, match=r"'render\.ghosts'.*expected an integer in \[1, 32\]"):
         RenderSettings.from_config({"ghosts": 0})
     with pytest.raises(ConfigError, match="unknown keys"):
         RenderSettings.from_config({"colour": "red"})

@@ -51,7 +51,7 @@ def test_default_region_keeps_the_random_stream() -> None:
     np.testing.assert_array_equal(a.P, b.P)
     np.testing.assert_array_equal(a.C, b.C)
     assert a.attrs.keys() == b.attrs.keys() and "region_side" not in b.attrs
-    ts = TaskSettings.from_config({}).generate(RIDGE, "heldout_04")
+    ts = TaskSettings.from_config({"region": {"side": "all"}}).generate(RIDGE, "heldout_04")
     same = generate_taskset(RIDGE, 20, taskset_seed(0, "heldout_04"))
     np.testing.assert_array_equal(ts.P, same.P)
 
@@ -125,7 +125,7 @@ def test_zero_tilt_noise_is_allowed() -> None:
 
 
 def test_ridge_height_reading_is_shared_by_obstacle_and_tasks() -> None:
-    semi = Environment.from_config({"ridge": {"height": 0.8}})
+    semi = Environment.from_config({"ridge": {"height": 0.8, "height_is": "semi_axis"}})
     full = Environment.from_config({"ridge": {"height": 0.8, "height_is": "full_axis"}})
     assert semi.ridge.height == 0.8 and full.ridge.height == 0.4
     assert Environment.from_config({"ridge": {"height_is": "full_axis"}}).ridge.height == 0.4

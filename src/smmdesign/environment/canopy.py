@@ -14,9 +14,10 @@ import numpy as np
 from smmdesign.environment.obstacle import broadcast_capsules
 from smmdesign.environment.ridge import Ridge
 from smmdesign.errors import ConfigError
+from smmdesign.schema import schema_default
 
 CANOPY_MODES = ("shoulders", "links", "none")
-DEFAULT_CANOPY_LINKS = (1, 2, 3, 4, 5)
+DEFAULT_CANOPY_LINKS: tuple[int, ...] = tuple(schema_default("environment.canopy_links"))
 _TANGENT_ANGLES = np.radians(np.arange(10.0, 171.0, 10.0))  # tangent points on the ellipse
 
 

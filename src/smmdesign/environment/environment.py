@@ -16,6 +16,7 @@ from smmdesign.environment.obstacle import Obstacle
 from smmdesign.environment.ridge import Ridge, semi_axis_height
 from smmdesign.environment.transforms import rpy_to_matrix
 from smmdesign.errors import ConfigError
+from smmdesign.schema import schema_default
 
 _TOP_KEYS = {"ground", "ridge", "obstacles", "canopy_collision", "canopy_links"}
 _RIDGE_KEYS = {"center", "height", "height_is", "width", "length"}
@@ -36,10 +37,10 @@ class Environment:
         canopy_links: Links (1..7) kept out of the ridge in the Filter with 'links'.
     """
 
-    ground: bool = True
+    ground: bool = schema_default("environment.ground")
     ridge: Ridge = field(default_factory=Ridge)
     obstacles: tuple[Obstacle, ...] = ()
-    canopy_collision: str = "shoulders"
+    canopy_collision: str = schema_default("environment.canopy_collision")
     canopy_links: tuple[int, ...] = DEFAULT_CANOPY_LINKS
 
     def __post_init__(self) -> None:
@@ -98,7 +99,7 @@ def from_config(d: Mapping[str, Any] | None, path: str = "environment") -> Envir
     """Environment from a config section (see Environment.from_config)."""
     d = {} if d is None else d
     _check_keys(d, _TOP_KEYS, path)
-    flag = d.get("ground", True)
+    flag = d.get("ground", schema_default("environment.ground"))
     if not isinstance(flag, bool):
         raise ConfigError(f"{path}.ground must be true or false, got {flag!r}")
     ridge = ridge_from_config(d.get("ridge", {}) or {}, f"{path}.ridge")
@@ -106,11 +107,11 @@ def from_config(d: Mapping[str, Any] | None, path: str = "environment") -> Envir
     if not isinstance(items, list | tuple):
         raise ConfigError(f"{path}.obstacles must be a list, got {items!r}")
     obstacles = tuple(_obstacle(item, f"{path}.obstacles[{i}]") for i, item in enumerate(items))
-    mode = d.get("canopy_collision", "shoulders")
+    mode = d.get("canopy_collision", schema_default("environment.canopy_collision"))
     if mode not in CANOPY_MODES:
         raise ConfigError(f"{path}.canopy_collision must be one of {list(CANOPY_MODES)}, got "
                           f"{mode!r}")
-    links = d.get("canopy_links", list(DEFAULT_CANOPY_LINKS))
+    links = d.get("canopy_links", schema_default("environment.canopy_links"))
     if not isinstance(links, list | tuple) or not all(isinstance(x, int) for x in links):
         raise ConfigError(f"{path}.canopy_links must be a list of link indices in [1, 7], got "
                           f"{links!r}")
@@ -122,10 +123,11 @@ def from_config(d: Mapping[str, Any] | None, path: str = "environment") -> Envir
 
 
 def ridge_from_config(d: Mapping[str, Any], path: str = "environment.ridge") -> Ridge:
-    """The canopy from the config section `environment.ridge`; missing keys: the paper's."""
+    """The canopy from the config section `environment.ridge`; missing keys: the config
+    schema's defaults (h = 0.8 m read as the full axis)."""
     ridge_cfg = dict(d)
     _check_keys(ridge_cfg, _RIDGE_KEYS, path)
-    reading = ridge_cfg.pop("height_is", "semi_axis")
+    reading = ridge_cfg.pop("height_is", schema_default("environment.ridge.height_is"))
     ridge = _build(Ridge, path, **ridge_cfg)
     semi = semi_axis_height(ridge.height, reading, f"{path}.height_is")
     if semi != ridge.height:

@@ -10,6 +10,7 @@ from smmdesign.environment import fields
 from smmdesign.environment.ellipse import ellipse_distance
 from smmdesign.environment.obstacle import broadcast_capsules, min_along_segments
 from smmdesign.errors import ConfigError
+from smmdesign.schema import schema_default
 
 _ACCEPTANCE = np.pi / 4.0  # volume fraction of the bounding box that the ridge fills
 HEIGHT_READINGS = ("semi_axis", "full_axis")  # what the paper's h = 0.8 m measures
@@ -48,10 +49,11 @@ class Ridge:
         rotation: Local axes in the current frame (columns), (3, 3); identity in the paper.
     """
 
-    center: np.ndarray = field(default_factory=lambda: np.array([1.0, 0.0, 0.0]))
-    height: float = 0.8
-    width: float = 0.6
-    length: float = 0.6
+    center: np.ndarray = field(
+        default_factory=lambda: np.array(schema_default("environment.ridge.center"), dtype=float))
+    height: float = schema_default("environment.ridge.height")
+    width: float = schema_default("environment.ridge.width")
+    length: float = schema_default("environment.ridge.length")
     rotation: np.ndarray = field(default_factory=lambda: np.eye(3))
 
     def __post_init__(self) -> None:

@@ -10,6 +10,7 @@ from typing import Any
 
 from smmdesign.errors import ConfigError
 from smmdesign.metric.assignment import ArmAssignment
+from smmdesign.schema import schema_default
 
 METRIC_KEYS = ("arm_arm", "pepper_arm")  # every key of the section `metric`
 
@@ -24,8 +25,8 @@ class MetricSettings:
         pepper_arm: The arm reaching P_i (0 = B0, the paper's task text; 1 = B1).
     """
 
-    arm_arm: bool = True
-    pepper_arm: int = 0
+    arm_arm: bool = schema_default("metric.arm_arm")
+    pepper_arm: int = schema_default("metric.pepper_arm")
 
     def __post_init__(self) -> None:
         if not isinstance(self.arm_arm, bool):
@@ -51,5 +52,4 @@ class MetricSettings:
         if unknown:
             raise ConfigError(f"metric has unknown keys {unknown}; allowed keys: "
                               f"{list(METRIC_KEYS)}")
-        return cls(arm_arm=section.get("arm_arm", True),
-                   pepper_arm=section.get("pepper_arm", 0))
+        return cls(**{key: section[key] for key in METRIC_KEYS if key in section})

@@ -10,6 +10,7 @@ from smmdesign.errors import ConfigError
 from smmdesign.optimize.baseline import METHODS
 from smmdesign.optimize.budget import BaselineBudget
 from smmdesign.optimize.mmc import MMCSettings
+from smmdesign.schema import check_range, schema_default
 
 _KEYS = {"restarts", "max_evals_per_restart", "seed", "method", "budget", "controller",
          "equal_time"}
@@ -17,7 +18,7 @@ _KEYS = {"restarts", "max_evals_per_restart", "seed", "method", "budget", "contr
 
 @dataclass(frozen=True)
 class BaselineSettings:
-    """The restart search and its inner controller.
+    """The restart search and its inner controller (defaults and ranges: the config schema's).
 
     Attributes:
         restarts: Random initial designs N (≥ 1) of the default budget.
@@ -28,19 +29,16 @@ class BaselineSettings:
         controller: The MMC controller's settings.
     """
 
-    restarts: int = 20
-    max_evals_per_restart: int = 15
-    seed: int = 0
-    method: str = "Powell"
+    restarts: int = schema_default("baseline.restarts")
+    max_evals_per_restart: int = schema_default("baseline.max_evals_per_restart")
+    seed: int = schema_default("baseline.seed")
+    method: str = schema_default("baseline.method")
     budget: BaselineBudget = field(default_factory=BaselineBudget)
     controller: MMCSettings = field(default_factory=MMCSettings)
 
     def __post_init__(self) -> None:
-        for name in ("restarts", "max_evals_per_restart", "seed"):
-            value = getattr(self, name)
-            low = 0 if name == "seed" else 1
-            if isinstance(value, bool) or not isinstance(value, int) or value < low:
-                raise ConfigError(f"baseline.{name} must be an integer ≥ {low}, got {value!r}")
+        for name in ("restarts", "max_evals_per_restart", "seed"):  # the schema's ranges
+            check_range(f"baseline.{name}", getattr(self, name))
         if self.method not in METHODS:
             raise ConfigError(f"baseline.method must be one of {list(METHODS)}, got "
                               f"{self.method!r}")

@@ -16,12 +16,12 @@ of design evaluations instead. Both are budgets of the same restart loop:
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from smmdesign.errors import ConfigError
+from smmdesign.schema import check_range, schema_default
 
 KINDS = ("evaluations", "seconds")
 
@@ -36,19 +36,16 @@ class BaselineBudget:
             (restarts × max_evals_per_restart) or, for seconds, still to be resolved.
     """
 
-    kind: str = "evaluations"
-    value: float | None = None
+    kind: str = schema_default("baseline.budget.kind")
+    value: float | None = schema_default("baseline.budget.value")
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
             raise ConfigError(f"baseline.budget.kind must be one of {list(KINDS)}, got "
                               f"{self.kind!r}")
-        v = self.value
+        v = check_range("baseline.budget.value", self.value)
         if v is None:
             return
-        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) or v <= 0:
-            raise ConfigError(f"baseline.budget.value must be null or a finite number > 0, got "
-                              f"{v!r}")
         if self.kind == "evaluations" and float(v) != int(v):
             raise ConfigError(f"baseline.budget.value must be a whole number of evaluations "
                               f"for kind evaluations, got {v!r}")

@@ -37,7 +37,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from numbers import Real
 
 import numpy as np
 import qpsolvers
@@ -46,6 +45,7 @@ from smmdesign.errors import ConfigError
 from smmdesign.robot.description import ready_configuration
 from smmdesign.robot.hessian import jacobian_and_hessian_from_links, manipulability_jacobian_from
 from smmdesign.robot.model import N_JOINTS, Robot, manipulability_of
+from smmdesign.schema import check_range, schema_default
 
 ERRORS = ("l2_angle_axis", "l1_rpy")  # definitions of the scalar spatial error e
 _DIAG = np.arange(N_JOINTS + 6)
@@ -53,7 +53,8 @@ _DIAG = np.arange(N_JOINTS + 6)
 
 @dataclass(frozen=True)
 class MMCSettings:
-    """Settings of the MMC controller.
+    """Settings of the MMC controller (config section `baseline.controller`; defaults and
+    ranges: the config schema's).
 
     Attributes:
         lam: Joint-velocity cost λ (> 0).
@@ -73,40 +74,28 @@ class MMCSettings:
         error: Definition of the scalar spatial error e, one of ERRORS (see the module text).
     """
 
-    lam: float = 0.01
-    gain: float = 1.0
-    dt: float = 0.05
-    max_steps: int = 300
-    pos_tol: float = 1e-3
-    ang_tol_deg: float = 1.0
-    influence: float = 0.9
-    safety: float = 0.05
-    damper_gain: float = 1.0
-    qd_max: float = 3.14
-    q_start: tuple[float, ...] | None = None
-    stall_steps: int = 30
-    error: str = "l2_angle_axis"
+    lam: float = schema_default("baseline.controller.lam")
+    gain: float = schema_default("baseline.controller.gain")
+    dt: float = schema_default("baseline.controller.dt")
+    max_steps: int = schema_default("baseline.controller.max_steps")
+    pos_tol: float = schema_default("baseline.controller.pos_tol")
+    ang_tol_deg: float = schema_default("baseline.controller.ang_tol_deg")
+    influence: float = schema_default("baseline.controller.influence")
+    safety: float = schema_default("baseline.controller.safety")
+    damper_gain: float = schema_default("baseline.controller.damper_gain")
+    qd_max: float = schema_default("baseline.controller.qd_max")
+    q_start: tuple[float, ...] | None = schema_default("baseline.controller.q_start")
+    stall_steps: int = schema_default("baseline.controller.stall_steps")
+    error: str = schema_default("baseline.controller.error")
 
     def __post_init__(self) -> None:
         if self.error not in ERRORS:
             raise ConfigError(f"MMCSettings.error must be one of {list(ERRORS)}, got "
                               f"{self.error!r}")
-        positive = ("lam", "gain", "dt", "pos_tol", "damper_gain", "qd_max")
-        for name in positive:
-            value = getattr(self, name)
-            number = isinstance(value, Real) and not isinstance(value, bool)
-            if not (number and math.isfinite(value) and value > 0):
-                raise ConfigError(f"MMCSettings.{name} must be a finite number > 0, got {value!r}")
-        if not (isinstance(self.max_steps, int) and self.max_steps >= 1):
-            raise ConfigError(
-                f"MMCSettings.max_steps must be an integer ≥ 1, got {self.max_steps!r}")
-        if not (isinstance(self.stall_steps, int) and self.stall_steps >= 0):
-            raise ConfigError(
-                f"MMCSettings.stall_steps must be an integer ≥ 0, got {self.stall_steps!r}")
-        if not (0 < self.ang_tol_deg <= 180):
-            raise ConfigError(
-                f"MMCSettings.ang_tol_deg must be in (0, 180], got {self.ang_tol_deg!r}")
-        if not (0 <= self.safety < self.influence):
+        for name in ("lam", "gain", "dt", "max_steps", "pos_tol", "ang_tol_deg", "influence",
+                     "safety", "damper_gain", "qd_max", "stall_steps"):
+            check_range(f"baseline.controller.{name}", getattr(self, name))
+        if not (0 <= self.safety < self.influence):  # cross-field rules the schema cannot state
             raise ConfigError(f"MMCSettings needs 0 ≤ safety < influence [rad], got safety="
                               f"{self.safety!r}, influence={self.influence!r}")
         if self.damper_gain * self.dt >= self.influence - self.safety:

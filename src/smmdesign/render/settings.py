@@ -7,12 +7,12 @@ from dataclasses import dataclass
 from typing import Any
 
 from smmdesign.errors import ConfigError
+from smmdesign.schema import check_range, schema_default, schema_node
 
-# key: (type, lower, upper) — the allowed closed range of each setting.
-_RANGES: dict[str, tuple[type, float, float]] = {
-    "width": (int, 16, 4096), "height": (int, 16, 4096), "inset": (float, 0.1, 0.5),
-    "ghosts": (int, 1, 32), "viewer_configs": (int, 2, 500), "mesh_cell": (float, 0.0, 0.02),
-}
+# key: its type; ranges and defaults are the config schema's
+_RANGES: dict[str, type] = {
+    key: int if sub["type"] == "integer" else float
+    for key, sub in schema_node("render")["properties"].items()}
 
 
 @dataclass(frozen=True)
@@ -28,20 +28,19 @@ class RenderSettings:
         mesh_cell: Vertex-clustering cell [m] of the viewer's meshes (0 = full meshes, ..0.02).
     """
 
-    width: int = 1600
-    height: int = 1200
-    inset: float = 0.3
-    ghosts: int = 10
-    viewer_configs: int = 60
-    mesh_cell: float = 0.004
+    width: int = schema_default("render.width")
+    height: int = schema_default("render.height")
+    inset: float = schema_default("render.inset")
+    ghosts: int = schema_default("render.ghosts")
+    viewer_configs: int = schema_default("render.viewer_configs")
+    mesh_cell: float = schema_default("render.mesh_cell")
 
     def __post_init__(self) -> None:
-        for key, (kind, lo, hi) in _RANGES.items():
+        for key in _RANGES:
             value = getattr(self, key)
-            if isinstance(value, bool) or not isinstance(value, int | float) or (
-                    kind is int and not float(value).is_integer()) or not lo <= value <= hi:
-                noun = "an integer" if kind is int else "a number"
-                raise ConfigError(f"render.{key} must be {noun} in [{lo}, {hi}], got {value!r}")
+            if _RANGES[key] is int and isinstance(value, float) and value.is_integer():
+                value = int(value)  # 1600.0 is a width
+            check_range(f"render.{key}", value)
 
     @classmethod
     def from_config(cls, d: Mapping[str, Any] | None) -> RenderSettings:
@@ -53,4 +52,4 @@ class RenderSettings:
         if unknown:
             raise ConfigError(f"render has unknown keys {unknown}; allowed {sorted(_RANGES)}")
         out = cls(**dict(d))
-        return cls(**{k: _RANGES[k][0](getattr(out, k)) for k in _RANGES})
+        return cls(**{k: _RANGES[k](getattr(out, k)) for k in _RANGES})

@@ -260,8 +260,9 @@ properties:
         minimum: 0
         default: 0.5
       peduncle_offset:
-        description: Distance d from pepper centre to cutting point, C_i = P_i Ty(d) [m].
+        description: Distance d from pepper centre to cutting point, C_i = P_i Ty(d) [m] (> 0).
         type: number
+        exclusiveMinimum: 0
         default: 0.12
       region:
         description: >
@@ -359,7 +360,7 @@ properties:
             maximum: 4096
             default: 96
           min_rounds:
-            description: Seed rounds always run (1..max_rounds).
+            description: Seed rounds always run (1 to max_rounds).
             type: integer
             minimum: 1
             maximum: 64
@@ -403,14 +404,16 @@ properties:
             exclusiveMaximum: 1
             default: 0.95
           max_steps:
-            description: Step cap of one trace (>= 100).
+            description: Step cap of one trace (100 to 1e8).
             type: integer
             minimum: 100
+            maximum: 100000000
             default: 200000
           seed:
-            description: Seed of the random IK starts (>= 0).
+            description: Seed of the random IK starts (0 to 2^63 - 1).
             type: integer
             minimum: 0
+            maximum: 9223372036854775807
             default: 0
   design:
     description: >

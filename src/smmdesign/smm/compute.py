@@ -16,6 +16,7 @@ import numpy as np
 
 from smmdesign.errors import SmmDesignError
 from smmdesign.robot.model import Robot
+from smmdesign.schema import check_range, schema_default
 from smmdesign.smm.backend import Backend, select_backend
 from smmdesign.smm.closed_form.ik import ArmGeometry
 from smmdesign.smm.continuation.tracer import ContinuationSettings
@@ -76,8 +77,10 @@ class SMM:
                    mu=self.mu[sel], arc_weight=self.arc_weight[sel], n_targets=1)
 
 
-def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float = 0.5,
-                      max_gap_rad: float = 0.02, obstacles: Sequence[Obstacle] = (),
+def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray,
+                      step_deg: float = schema_default("smm.step_deg"),
+                      max_gap_rad: float = schema_default("smm.max_gap_rad"),
+                      obstacles: Sequence[Obstacle] = (),
                       geometry: ArmGeometry | None = None,
                       backend: str | Backend | None = None,
                       method: str = "auto", continuation: ContinuationSettings | None = None,
@@ -90,7 +93,8 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
     Args:
         robot: The arm.
         poses_in_base: Tool target poses, (M, 4, 4).
-        step_deg: Initial q7 grid step of the closed form [deg] (0 < step ≤ 90).
+        step_deg: Initial q7 grid step of the closed form [deg] (in the config schema's range
+            of smm.step_deg, (0, 45]).
         max_gap_rad: Largest joint-space spacing of consecutive samples [rad] (max-norm).
         obstacles: Obstacles in the base frame, checked against the moving links.
         geometry: Precomputed closed-form constants (derived from `robot` when None).
@@ -109,10 +113,8 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
         by (target, trace, position along the trace) for continuation.
     """
     poses = np.asarray(poses_in_base, dtype=float).reshape(-1, 4, 4)
-    if not 0.0 < step_deg <= 90.0:
-        raise SmmDesignError(f"step_deg must lie in (0, 90] degrees, got {step_deg!r}")
-    if not 0.0 < max_gap_rad <= 1.0:
-        raise SmmDesignError(f"max_gap_rad must lie in (0, 1] rad, got {max_gap_rad!r}")
+    check_range("smm.step_deg", step_deg)
+    check_range("smm.max_gap_rad", max_gap_rad)
     chosen = select_backend(backend)  # the one place the backend is chosen
     gen = generator if generator is not None else make_generator(
         robot, method, step_deg, geometry, continuation)
@@ -145,8 +147,10 @@ def compute_smm_batch(robot: Robot, poses_in_base: np.ndarray, step_deg: float =
                mu=mu, arc_weight=weight, n_targets=m)
 
 
-def compute_smm(robot: Robot, pose_in_base: np.ndarray, step_deg: float = 0.5,
-                max_gap_rad: float = 0.02, obstacles: Sequence[Obstacle] = (),
+def compute_smm(robot: Robot, pose_in_base: np.ndarray,
+                step_deg: float = schema_default("smm.step_deg"),
+                max_gap_rad: float = schema_default("smm.max_gap_rad"),
+                obstacles: Sequence[Obstacle] = (),
                 method: str = "auto", continuation: ContinuationSettings | None = None,
                 backend: str | Backend | None = None) -> SMM:
     """Sampled, filtered SMM of one tool pose (4, 4) in the base frame; see compute_smm_batch

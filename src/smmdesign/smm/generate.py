@@ -23,6 +23,7 @@ import numpy as np
 
 from smmdesign.errors import ConfigError, RobotModelError
 from smmdesign.robot.model import Robot
+from smmdesign.schema import schema_default
 from smmdesign.smm.angles import wrap_angles
 from smmdesign.smm.backend import Backend
 from smmdesign.smm.closed_form.ik import ArmGeometry
@@ -71,7 +72,7 @@ class ClosedFormGenerator:
     """The xArm7 closed form on a q7 grid of step_deg [deg], refined adaptively."""
 
     geometry: ArmGeometry
-    step_deg: float = 0.5
+    step_deg: float = schema_default("smm.step_deg")
     name: str = "closed_form"
 
     def generate(self, flange_in_base: np.ndarray, max_gap_rad: float,
@@ -134,7 +135,8 @@ def closed_form_applies(robot: Robot) -> bool:
     return True
 
 
-def make_generator(robot: Robot, method: str = "auto", step_deg: float = 0.5,
+def make_generator(robot: Robot, method: str = "auto",
+                   step_deg: float = schema_default("smm.step_deg"),
                    geometry: ArmGeometry | None = None,
                    continuation: ContinuationSettings | None = None) -> Generator:
     """The Generate implementation of `method` for `robot`.

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from smmdesign.errors import ConfigError
+from smmdesign.schema import check_range, schema_default
 from smmdesign.smm.continuation.tracer import ContinuationSettings
 from smmdesign.smm.generate import METHODS as GENERATE_METHODS
 
@@ -16,23 +17,22 @@ class SmmSettings:
     """Resolution and Generate method of the SMMs.
 
     Attributes:
-        step_deg: q7 grid step of the closed form [deg], in (0, 90].
-        max_gap_rad: Largest joint-space spacing of consecutive samples [rad], in (0, 1].
+        step_deg: q7 grid step of the closed form [deg], in the schema's range (0, 45].
+        max_gap_rad: Largest joint-space spacing of consecutive samples [rad], in the schema's
+            range (0, 1]. Defaults and ranges are the config schema's.
         method: Generate implementation: 'auto' (the closed form where the robot's structure
             allows it, else continuation), 'closed_form' or 'continuation'.
         continuation: Settings of the continuation tracer.
     """
 
-    step_deg: float = 0.5
-    max_gap_rad: float = 0.02
-    method: str = "auto"
+    step_deg: float = schema_default("smm.step_deg")
+    max_gap_rad: float = schema_default("smm.max_gap_rad")
+    method: str = schema_default("smm.method")
     continuation: ContinuationSettings = field(default_factory=ContinuationSettings)
 
     def __post_init__(self) -> None:
-        if not (isinstance(self.step_deg, int | float) and 0.0 < self.step_deg <= 90.0):
-            raise ConfigError(f"smm.step_deg must lie in (0, 90] degrees, got {self.step_deg!r}")
-        if not (isinstance(self.max_gap_rad, int | float) and 0.0 < self.max_gap_rad <= 1.0):
-            raise ConfigError(f"smm.max_gap_rad must lie in (0, 1] rad, got {self.max_gap_rad!r}")
+        check_range("smm.step_deg", self.step_deg)
+        check_range("smm.max_gap_rad", self.max_gap_rad)
         if self.method not in GENERATE_METHODS:
             raise ConfigError(f"smm.method must be one of {GENERATE_METHODS}, got "
                               f"{self.method!r}")

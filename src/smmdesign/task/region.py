@@ -17,7 +17,6 @@ it, which is uniform on the region.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -27,6 +26,7 @@ import numpy as np
 from smmdesign.environment.ellipse import ellipse_distance
 from smmdesign.environment.ridge import Ridge
 from smmdesign.errors import ConfigError
+from smmdesign.schema import check_range, schema_default
 
 SIDES = ("all", "facing")
 _KEYS = {"side", "shell_depth", "z_min", "z_max"}
@@ -55,18 +55,10 @@ class TaskRegion:
         if self.side not in SIDES:
             raise ConfigError(f"tasks.region.side must be one of {list(SIDES)}, "
                               f"got {self.side!r}")
-        for name, low, strict in (("shell_depth", 0.0, True), ("z_min", 0.0, False),
-                                  ("z_max", 0.0, True)):
-            value = getattr(self, name)
-            if value is None:
-                continue
-            ok = (isinstance(value, int | float) and not isinstance(value, bool)
-                  and math.isfinite(value) and (value > low if strict else value >= low))
-            if not ok:
-                bound = f"({low}, inf)" if strict else f"[{low}, inf)"
-                raise ConfigError(f"tasks.region.{name} must be null or a number in {bound} "
-                                  f"[m], got {value!r}")
-            object.__setattr__(self, name, float(value))
+        for name in ("shell_depth", "z_min", "z_max"):  # ranges: the config schema's
+            value = check_range(f"tasks.region.{name}", getattr(self, name))
+            if value is not None:
+                object.__setattr__(self, name, float(value))
         if self.z_min is not None and self.z_max is not None and not self.z_min < self.z_max:
             raise ConfigError(f"tasks.region.z_min {self.z_min} must be below z_max "
                               f"{self.z_max} [m]")
@@ -79,7 +71,8 @@ class TaskRegion:
 
     @classmethod
     def from_config(cls, section: Mapping[str, Any] | None) -> TaskRegion:
-        """From the `tasks.region` config section (missing keys: the whole volume)."""
+        """From the `tasks.region` config section (missing keys: the config schema's defaults,
+        side facing; a TaskRegion built in Python defaults to the whole volume)."""
         section = {} if section is None else section
         if not isinstance(section, Mapping):
             raise ConfigError(f"tasks.region must be a mapping, got {section!r}")
@@ -87,7 +80,8 @@ class TaskRegion:
         if unknown:
             raise ConfigError(f"tasks.region has unknown keys {unknown}; allowed keys: "
                               f"{sorted(_KEYS)}")
-        return cls(**dict(section))
+        return cls(**{key: section.get(key, schema_default(f"tasks.region.{key}"))
+                      for key in sorted(_KEYS)})
 
     def contains_local(self, ridge: Ridge, local: np.ndarray) -> np.ndarray:
         """Whether ridge-local points (..., 3) lie in the region (and in the ridge), (...) bool."""

@@ -8,6 +8,7 @@ from typing import Any
 
 from smmdesign.environment.ridge import Ridge
 from smmdesign.errors import ConfigError
+from smmdesign.schema import check_range, schema_default
 from smmdesign.task.generator import generate_taskset, taskset_seed
 from smmdesign.task.region import TaskRegion
 from smmdesign.task.taskset import TaskSet
@@ -17,7 +18,8 @@ _KEYS = {"n_pairs", "n_heldout", "seed", "sigma1", "sigma2", "peduncle_offset", 
 
 @dataclass(frozen=True)
 class TaskSettings:
-    """The generator settings of every task set of a study.
+    """The generator settings of every task set of a study (defaults and ranges: the config
+    schema's).
 
     Attributes:
         n_pairs: Pepper pairs per task set, >= 1.
@@ -29,18 +31,17 @@ class TaskSettings:
         region: Where pepper centres are drawn.
     """
 
-    n_pairs: int = 20
-    n_heldout: int = 10
-    seed: int = 0
-    sigma1: float = 0.35
-    sigma2: float = 0.5
-    peduncle_offset: float = 0.12
+    n_pairs: int = schema_default("tasks.n_pairs")
+    n_heldout: int = schema_default("tasks.n_heldout")
+    seed: int = schema_default("tasks.seed")
+    sigma1: float = schema_default("tasks.sigma1")
+    sigma2: float = schema_default("tasks.sigma2")
+    peduncle_offset: float = schema_default("tasks.peduncle_offset")
     region: TaskRegion = field(default_factory=TaskRegion)
 
     def __post_init__(self) -> None:
-        n = self.n_heldout
-        if isinstance(n, bool) or not isinstance(n, int) or not 0 <= n <= 100:
-            raise ConfigError(f"tasks.n_heldout must be an integer in [0, 100], got {n!r}")
+        for name in sorted(_KEYS - {"region"}):
+            check_range(f"tasks.{name}", getattr(self, name))
         if not isinstance(self.region, TaskRegion):
             raise ConfigError(f"tasks.region must be a TaskRegion, got {self.region!r}")
 

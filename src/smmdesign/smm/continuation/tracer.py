@@ -34,6 +34,7 @@ from typing import Any
 import numpy as np
 
 from smmdesign.errors import ConfigError
+from smmdesign.schema import check_range, schema_default
 
 
 @dataclass(frozen=True)
@@ -54,35 +55,24 @@ class ContinuationSettings:
         seed: Seed of the random IK starts (≥ 0).
     """
 
-    seeds_per_round: int = 96
-    min_rounds: int = 2
-    max_rounds: int = 16
-    patience: int = 1
-    newton_tol: float = 1e-10
-    damping: float = 0.05
-    dls_iterations: int = 100
-    cos_turn: float = 0.95
-    max_steps: int = 200_000
-    seed: int = 0
+    seeds_per_round: int = schema_default("smm.continuation.seeds_per_round")
+    min_rounds: int = schema_default("smm.continuation.min_rounds")
+    max_rounds: int = schema_default("smm.continuation.max_rounds")
+    patience: int = schema_default("smm.continuation.patience")
+    newton_tol: float = schema_default("smm.continuation.newton_tol")
+    damping: float = schema_default("smm.continuation.damping")
+    dls_iterations: int = schema_default("smm.continuation.dls_iterations")
+    cos_turn: float = schema_default("smm.continuation.cos_turn")
+    max_steps: int = schema_default("smm.continuation.max_steps")
+    seed: int = schema_default("smm.continuation.seed")
 
     def __post_init__(self) -> None:
-        checks: dict[str, tuple[float, float]] = {
-            "seeds_per_round": (1, 4096), "max_rounds": (1, 64),
-            "min_rounds": (1, self.max_rounds), "patience": (1, 64),
-            "dls_iterations": (10, 1000), "max_steps": (100, 10**8), "seed": (0, 2**63 - 1)}
-        for name, (lo, hi) in checks.items():
-            value = getattr(self, name)
-            if not (isinstance(value, int) and not isinstance(value, bool) and lo <= value <= hi):
-                raise ConfigError(f"smm.continuation.{name} must be an integer in [{lo}, {hi}], "
-                                  f"got {value!r}")
-        for name, lo, hi, closed in (("newton_tol", 0.0, 1e-6, True), ("damping", 0.0, 1.0, True),
-                                     ("cos_turn", 0.0, 1.0, False)):
-            value = getattr(self, name)
-            ok = isinstance(value, int | float) and lo < value and (
-                value <= hi if closed else value < hi)
-            if not ok:
-                raise ConfigError(f"smm.continuation.{name} must lie in ({lo}, {hi}"
-                                  f"{']' if closed else ')'}, got {value!r}")
+        for f in fields(self):  # types and ranges: the config schema's
+            check_range(f"smm.continuation.{f.name}", getattr(self, f.name))
+        if self.min_rounds > self.max_rounds:  # a cross-field rule the schema cannot state
+            raise ConfigError(f"config field 'smm.continuation.min_rounds': got "
+                              f"{self.min_rounds!r}; expected an integer in [1, max_rounds = "
+                              f"{self.max_rounds}]")
 
     @staticmethod
     def from_config(section: Mapping[str, Any]) -> ContinuationSettings:
