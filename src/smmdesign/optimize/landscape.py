@@ -31,6 +31,7 @@ import smmdesign
 from smmdesign.artifacts import SCHEMA_VERSION, atomic_path
 from smmdesign.design.space import DIVIDE_RTOL, SearchSpace
 from smmdesign.errors import ArtifactError, ConfigError
+from smmdesign.schema import check_range, schema_default
 
 COLUMNS = ("md", "m", "sr_md", "success_rate")
 
@@ -45,12 +46,10 @@ class LandscapeSettings:
     """
 
     step: tuple[tuple[str, float], ...]
-    shards: int = 8
+    shards: int = schema_default("landscape.shards")
 
     def __post_init__(self) -> None:
-        if isinstance(self.shards, bool) or not isinstance(self.shards, int) or self.shards < 1:
-            raise ConfigError(f"config field 'landscape.shards': got {self.shards!r}; expected an "
-                              "integer >= 1")
+        check_range("landscape.shards", self.shards)
 
     @classmethod
     def from_config(cls, section: Mapping[str, Any]) -> LandscapeSettings:
@@ -60,7 +59,7 @@ class LandscapeSettings:
             raise ConfigError(f"config field 'landscape.step': got {step!r}; expected a mapping "
                               "{field: step}")
         return cls(step=tuple((str(k), float(v)) for k, v in step.items()),
-                   shards=int(section.get("shards", 8)))
+                   shards=int(section.get("shards", schema_default("landscape.shards"))))
 
     def resolved(self, defaults: Mapping[str, float]) -> LandscapeSettings:
         """These settings with the steps of `defaults` (a parameterization's

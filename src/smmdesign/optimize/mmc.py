@@ -96,12 +96,14 @@ class MMCSettings:
                      "safety", "damper_gain", "qd_max", "stall_steps"):
             check_range(f"baseline.controller.{name}", getattr(self, name))
         if not (0 <= self.safety < self.influence):  # cross-field rules the schema cannot state
-            raise ConfigError(f"MMCSettings needs 0 ≤ safety < influence [rad], got safety="
-                              f"{self.safety!r}, influence={self.influence!r}")
+            raise ConfigError(f"config field 'baseline.controller.safety': got "
+                              f"{self.safety!r}; expected 0 <= safety < influence = "
+                              f"{self.influence!r} [rad]")
         if self.damper_gain * self.dt >= self.influence - self.safety:
-            raise ConfigError(f"MMCSettings.damper_gain·dt must be < influence − safety = "
-                              f"{self.influence - self.safety:g} rad, got "
-                              f"{self.damper_gain * self.dt:g}")
+            raise ConfigError(f"config field 'baseline.controller.damper_gain': got "
+                              f"{self.damper_gain!r} (times dt {self.dt!r}: "
+                              f"{self.damper_gain * self.dt:g} rad); expected damper_gain * dt "
+                              f"< influence - safety = {self.influence - self.safety:g} rad")
         if self.q_start is None:  # the arm's ready configuration, resolved per robot
             return
         q0 = np.asarray(self.q_start, dtype=float)
