@@ -21,8 +21,10 @@ from smmdesign.environment.environment import Environment
 from smmdesign.errors import ConfigError
 from smmdesign.metric.settings import MetricSettings
 from smmdesign.optimize.baseline_settings import BaselineSettings
+from smmdesign.optimize.landscape import LandscapeSettings
 from smmdesign.optimize.pso_settings import PsoSettings
 from smmdesign.render.settings import RenderSettings
+from smmdesign.robot.settings import RobotSettings
 from smmdesign.smm.settings import SmmSettings
 from smmdesign.task.settings import TaskSettings
 
@@ -30,6 +32,7 @@ Build = Callable[[dict[str, Any]], Any]
 
 # schema section -> how a settings object is built from that section alone
 SECTIONS: dict[str, Build] = {
+    "robot": lambda s: RobotSettings.from_config(s),
     "environment": lambda s: Environment.from_config(s),
     "environment.ridge": lambda s: Environment.from_config({"ridge": s}).ridge,
     "tasks": lambda s: TaskSettings.from_config(s),
@@ -42,6 +45,7 @@ SECTIONS: dict[str, Build] = {
     "baseline.budget": lambda s: BaselineSettings.from_config({"budget": s}).budget,
     "baseline.controller": lambda s: BaselineSettings.from_config({"controller": s}).controller,
     "render": lambda s: RenderSettings.from_config(s),
+    "landscape": lambda s: LandscapeSettings.from_config({"step": {}, **s}),
 }
 
 # keys whose probes need other keys of the section set so that a cross-field rule holds

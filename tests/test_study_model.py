@@ -92,12 +92,13 @@ def test_model_from_config_sections_equals_the_one_from_parts():
     assert from_config == from_parts and hash(from_config) == hash(from_parts)
     assert from_config.environment.ridge.height == pytest.approx(0.55 / 2)  # h is full_axis
     assert len({from_config, from_parts}) == 1
-    # a missing section takes the config's defaults (the schema's: h = 0.8 m read as the full
-    # axis, where an Environment built in Python keeps Ridge()'s 0.8 m semi-axis)
-    defaults = default_config()
-    assert StudyModel.from_config({}) == StudyModel.from_config(
-        {**defaults, "robot": {**defaults["robot"], "tools": None}})
-    assert StudyModel.from_config({}) == StudyModel(environment=Environment.from_config({}))
+    # a missing section takes the config's defaults (the schema's: the arm's default tools and
+    # h = 0.8 m read as the full axis, where the parts built in Python are the bare arm and
+    # Ridge()'s 0.8 m semi-axis)
+    assert StudyModel.from_config({}) == StudyModel.from_config(default_config())
+    assert StudyModel.from_config({}) == StudyModel(robot=RobotSettings.from_config({}),
+                                                    environment=Environment.from_config({}))
+    assert StudyModel.from_config({}).robot.tools is not None
     # every section counts
     for changed in (dataclasses.replace(from_parts, smm=SmmSettings(step_deg=2.0)),
                     dataclasses.replace(from_parts, metric=MetricSettings(arm_arm=True)),

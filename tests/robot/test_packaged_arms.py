@@ -221,7 +221,8 @@ def test_robot_settings(tmp_path):
     assert panda.tool_offset == default_tool_offset("panda") and panda.tools is None
     assert panda.load().name == "panda"
     path = _xarm_copy(tmp_path)
-    user = RobotSettings.from_config({"name": "panda", "urdf": str(path)})  # urdf overrides
+    user = RobotSettings.from_config({"name": "panda", "urdf": str(path),  # urdf overrides
+                                      "tools": None})
     assert user.tool_offset == (0.0, 0.0, 0.0) and user.load().name == "arm"
     with pytest.raises(ConfigError, match="'robot.name': got 'ur5'"):
         RobotSettings.from_config({"name": "ur5"})

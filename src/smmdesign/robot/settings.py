@@ -20,6 +20,7 @@ from smmdesign.robot.registry import (
     load_robot,
 )
 from smmdesign.robot.tool import ToolSettings
+from smmdesign.schema import schema_default
 
 
 @dataclass(frozen=True)
@@ -64,15 +65,16 @@ class RobotSettings:
 
     @classmethod
     def from_config(cls, section: Mapping[str, Any]) -> RobotSettings:
-        """From the validated config section `robot`.
+        """From the config section `robot`; a missing key takes the config schema's default
+        (in particular `tools`: the arm's default tools, as in a validated config).
 
         Raises:
             ConfigError: Naming the field; in particular `robot.tools` with a default tool on
                 an arm whose description has no default tool models.
         """
-        name = section.get("name", cls.name)
-        urdf = section.get("urdf")
-        raw_tools = section.get("tools")
+        name = section.get("name", schema_default("robot.name"))
+        urdf = section.get("urdf", schema_default("robot.urdf"))
+        raw_tools = section.get("tools", schema_default("robot.tools"))
         if urdf is None and name not in ROBOT_NAMES:
             cls(name=name)  # raises the error naming robot.name
         arm = f"robot.urdf = {urdf!r}" if urdf is not None else f"robot.name = {name!r}"
