@@ -25,6 +25,7 @@ from smmdesign.optimize.landscape import LandscapeSettings
 from smmdesign.optimize.pso_settings import PsoSettings
 from smmdesign.render.settings import RenderSettings
 from smmdesign.robot.settings import RobotSettings
+from smmdesign.schema import schema_interval
 from smmdesign.smm.settings import SmmSettings
 from smmdesign.task.settings import TaskSettings
 
@@ -144,7 +145,9 @@ def test_range_is_the_schemas(section: str, key: str, sub: Mapping[str, Any], kw
     else:
         with pytest.raises(ConfigError) as info:
             SECTIONS[section](given)
-        assert key in str(info.value)
+        message = str(info.value)  # names the field, the value and the allowed range
+        assert f"{section}.{key}" in message and repr(value) in message, message
+        assert schema_interval(f"{section}.{key}") in message, message
 
 
 def test_every_settings_section_is_probed() -> None:

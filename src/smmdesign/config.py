@@ -31,7 +31,7 @@ from smmdesign.optimize.pso_settings import PsoSettings
 from smmdesign.render.settings import RenderSettings
 from smmdesign.robot.settings import RobotSettings
 from smmdesign.robot.urdf_check import urdf_problems
-from smmdesign.schema import schema_default, schema_path
+from smmdesign.schema import package_schema, schema_default, schema_path
 from smmdesign.smm.settings import SmmSettings
 from smmdesign.study_model import StudyModel
 from smmdesign.task.settings import TaskSettings
@@ -235,7 +235,8 @@ def validate_config(cfg: dict[str, Any] | None,
         cfg = {}
     if not isinstance(cfg, dict):
         raise ConfigError(f"config: got {type(cfg).__name__} {cfg!r}; expected a mapping")
-    sch = schema if isinstance(schema, dict) else load_schema(schema)
+    sch = (schema if isinstance(schema, dict) else
+           dict(package_schema()) if schema is None else load_schema(schema))
     problems = _schema_errors(cfg, sch)
     if not problems:
         problems = _semantic_errors(cfg)

@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from smmdesign.config import default_config
+from smmdesign.config import default_config, validate_config
 from smmdesign.environment import Environment
 from smmdesign.errors import ConfigError
 from smmdesign.fidelity import (
@@ -52,6 +52,22 @@ def test_apply_variant_revalidates_and_names_the_variant() -> None:
         apply_variant(cfg, {"tasks": {"regoin": {}}}, "typo")
     with pytest.raises(ConfigError, match="fidelity"):
         apply_variant(cfg, {"fidelity": {}}, "self")
+
+
+def test_check_variants_lists_every_bad_variant() -> None:
+    cfg = default_config()
+    fid = FidelitySettings.from_config(cfg["fidelity"])
+    fid.check_variants(cfg)  # the shipped variants are valid
+    bad = validate_config(deep_merge(cfg, {"fidelity": {"variants": [
+        {"name": "default"}, {"name": "zero_pairs", "override": {"tasks": {"n_pairs": 0}}},
+        {"name": "ok", "override": {"tasks": {"sigma1": 0.0}}},
+        {"name": "steep", "override": {"smm": {"step_deg": 60}}}]}}))
+    with pytest.raises(ConfigError) as info:
+        FidelitySettings.from_config(bad["fidelity"]).check_variants(bad)
+    text = str(info.value)
+    assert "variant 'zero_pairs'" in text and "'tasks.n_pairs': got 0" in text
+    assert "variant 'steep'" in text and "'smm.step_deg': got 60" in text
+    assert "variant 'ok'" not in text and "variant 'default'" not in text
 
 
 def test_default_fidelity_config() -> None:

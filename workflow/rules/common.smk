@@ -4,6 +4,7 @@ import re
 from pathlib import Path
 
 from smmdesign.config import canonical, config_section, validate_config
+from smmdesign.fidelity.paper import FidelitySettings
 from smmdesign.fidelity.variants import deep_merge
 from smmdesign.fingerprint import code_fingerprint
 from smmdesign.study import rule_module
@@ -12,6 +13,8 @@ from smmdesign.study import rule_module
 # JSON schema (with defaults) plus semantic checks; a bad config stops here with a ConfigError
 # naming the field, the value and what is allowed.
 validate_config(config, schema=Path(workflow.basedir) / "workflow/schemas/config.schema.yaml")
+if config["fidelity"]["enabled"]:  # each variant's config, as its fidelity jobs validate it
+    FidelitySettings.from_config(config["fidelity"]).check_variants(config)
 
 RESULTS = os.path.normpath(config["results"])  # "./results/" and "results" alike
 

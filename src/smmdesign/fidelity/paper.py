@@ -84,6 +84,22 @@ class FidelitySettings:
             cfg = apply_variant(cfg, variant.override, variant.name)
         return apply_variant(cfg, self.paper_model, f"{variant.name} (fidelity.paper_model)")
 
+    def check_variants(self, config: Mapping[str, Any]) -> None:
+        """Validate the config of every variant, as the fidelity jobs build it, so that a bad
+        override stops the workflow at its start rather than inside a job.
+
+        Raises:
+            ConfigError: Listing every variant whose config is invalid, with its problems.
+        """
+        problems = []
+        for variant in self.variants:
+            try:
+                self.config_of(config, variant)
+            except ConfigError as exc:
+                problems.append(str(exc))
+        if problems:
+            raise ConfigError("invalid fidelity variants:\n  " + "\n  ".join(problems))
+
     def design(self, name: str) -> PaperDesign:
         """The paper design called `name`."""
         return _by_name(self.paper_designs, name, "fidelity.paper_designs")
