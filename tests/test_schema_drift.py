@@ -154,3 +154,27 @@ def test_every_settings_section_is_probed() -> None:
     """Every section of the table has keys of its own, and the probes reach many bounds."""
     assert {s for s, _, _ in LEAVES} == set(SECTIONS)
     assert len(BOUNDED) > 80
+
+
+def _enums() -> list[tuple[str, tuple[Any, ...]]]:
+    from smmdesign.design.settings import PARAMETERIZATIONS
+    from smmdesign.environment.canopy import CANOPY_MODES
+    from smmdesign.environment.ridge import HEIGHT_READINGS
+    from smmdesign.optimize.baseline import METHODS as BASELINE_METHODS
+    from smmdesign.optimize.budget import KINDS
+    from smmdesign.optimize.mmc import ERRORS
+    from smmdesign.robot.registry import ROBOT_NAMES
+    from smmdesign.smm.generate import METHODS as GENERATE_METHODS
+    from smmdesign.task.region import SIDES
+    return [("smm.method", tuple(GENERATE_METHODS)), ("baseline.method", tuple(BASELINE_METHODS)),
+            ("baseline.budget.kind", tuple(KINDS)), ("baseline.controller.error", tuple(ERRORS)),
+            ("environment.canopy_collision", tuple(CANOPY_MODES)),
+            ("environment.ridge.height_is", tuple(HEIGHT_READINGS)),
+            ("tasks.region.side", tuple(SIDES)), ("robot.name", tuple(ROBOT_NAMES)),
+            ("design.parameterization", tuple(PARAMETERIZATIONS))]
+
+
+@pytest.mark.parametrize(("dotted", "allowed"), _enums(), ids=[d for d, _ in _enums()])
+def test_enum_is_the_codes(dotted: str, allowed: tuple[Any, ...]) -> None:
+    """The schema's choices of a key are exactly the ones the code implements."""
+    assert sorted(map(str, _node(load_schema(), dotted)["enum"])) == sorted(map(str, allowed))
