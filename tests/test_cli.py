@@ -75,7 +75,7 @@ def test_inspect_summarizes_artifacts(taskset, tmp_path, capsys):
 def test_output_into_a_closed_pipe_is_quiet():
     """`smmdesign inspect x.h5 | head -1`: once the reader has gone (BrokenPipeError on
     stdout), no error message and status 0."""
-    script = ("import sys, smmdesign.inspect as i, smmdesign.cli as c\n"
+    script = ("import sys, smmdesign.inspection as i, smmdesign.cli as c\n"
               "def gone(path):\n    raise BrokenPipeError(32, 'Broken pipe')\n"
               "i.summarize = gone\nsys.exit(c.main(['inspect', 'x.h5']))\n")
     proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
@@ -314,12 +314,12 @@ def test_inspect_broken_csv_and_json_list(tmp_path, capsys):
 
 # ---- every failure: a one-line message and status 2; progress on stderr --------------------------
 def test_unexpected_errors_are_one_line_unless_traceback(monkeypatch, tmp_path, capsys):
-    import smmdesign.inspect
+    import smmdesign.inspection
 
     def boom(path):
         raise RuntimeError("kaboom")
 
-    monkeypatch.setattr(smmdesign.inspect, "summarize", boom)
+    monkeypatch.setattr(smmdesign.inspection, "summarize", boom)
     assert main(["inspect", str(tmp_path / "x.h5")]) == 2
     err = capsys.readouterr().err
     assert err.strip() == ("smmdesign inspect: error: unexpected RuntimeError: kaboom (rerun "

@@ -228,7 +228,7 @@ def main() -> None:
             text = srdf_text(robot, report, f"{robot}: self-collision pairs as MoveIt's setup "
                              "assistant finds them, on the real collision meshes.", geometry)
         if n == N_SAMPLES:
-            from smmdesign.io import atomic_path
+            from smmdesign.artifacts import atomic_path
 
             with atomic_path(ROBOT_DIR / f"{robot}.srdf") as tmp:
                 tmp.write_text(text)

@@ -4,8 +4,8 @@ Per packaged arm, on N random in-limit configurations (numpy default_rng(SEED), 
 limits), base at the world origin, ground z <= 0:
 - the meshes' verdict (tools/mesh_collision.py, coal): each non-adjacent link pair (enabled in
   the SRDF or not) intersects or not; a moving link's mesh below z = 0 or not;
-- the Filter's verdict (smmdesign.smm.filter): self_collision_clearance < 0 over the robot's SRDF
-  pairs, or obstacle_clearance to the ground < 0.
+- the Filter's verdict (smmdesign.smm.filter.clearance): self_collision_clearance < 0 over the
+  robot's SRDF pairs, or obstacle_clearance to the ground < 0.
 A false negative is a configuration where the meshes collide and the Filter says free; it is
 counted per mesh pair (and for the ground) that collides in it. The conservative rate is the
 share of mesh-free configurations that the Filter calls in collision.
@@ -26,11 +26,11 @@ from dataclasses import dataclass
 
 import numpy as np
 from mesh_collision import MeshArm, mesh_arm
-from smmdesign.smm.geometry import segment_distance
 
 from smmdesign.environment import ground
 from smmdesign.robot import Robot
-from smmdesign.smm.filter import obstacle_clearance, self_collision_clearance
+from smmdesign.smm.filter.clearance import obstacle_clearance, self_collision_clearance
+from smmdesign.smm.segment_distance import segment_distance
 
 SEED = 20261218
 N_SAMPLES = 10_000

@@ -33,8 +33,8 @@ from pathlib import Path
 
 import numpy as np
 from scipy.spatial import ConvexHull
-from smmdesign.io import atomic_path
 
+from smmdesign.artifacts import atomic_path
 from smmdesign.robot import capsule_fit as cf
 
 LINKS = ["link_base"] + [f"link{i}" for i in range(1, 8)]

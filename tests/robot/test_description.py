@@ -81,7 +81,8 @@ def test_packaged_ready_configurations_are_valid(arm):
     mine = float(self_collision_clearance(arm, arm.link_poses(q)[None])[0])
     with PyBulletArm(arm) as ref:
         theirs = ref.self_clearance(q, arm.self_collision_pairs, distance=1.0)
-    assert mine > 0.01 and theirs > 0.01  # free of self-collision, by 1 cm at least
+    # free of self-collision by 2 mm at least (the capsules lie >= 2 mm outside the meshes)
+    assert mine > 0.002 and theirs > 0.002
     assert abs(mine - theirs) < 1e-4
     assert float(arm.manipulability(q)) > 0.03  # a controller start away from singularities
 

@@ -126,12 +126,12 @@ def wrap_low_of(joint_limits: np.ndarray) -> np.ndarray:
 
 
 def closed_form_applies(robot: Robot) -> bool:
-    """True where the closed form applies: the robot's description says so, else (no
-    description, or it leaves the question open) where the robot has the structure the closed
-    form needs (ik.ArmGeometry)."""
-    said = robot.description.closed_form if robot.description is not None else None
-    if said is not None:
-        return said
+    """True where the closed form applies: the robot has the structure the closed form needs
+    (ik.ArmGeometry) and its description, if any, does not rule it out. The structure is checked
+    even where the description says yes: a robot changed after loading (e.g. by
+    dataclasses.replace) keeps its description but may have lost the structure."""
+    if robot.description is not None and robot.description.closed_form is False:
+        return False
     try:
         ArmGeometry.from_robot(robot)
     except RobotModelError:
@@ -155,7 +155,8 @@ def make_generator(robot: Robot, method: str = "auto",
     """
     if method not in METHODS:
         raise ConfigError(f"smm.method must be one of {METHODS}, got {method!r}")
-    if method == "continuation" or (method == "auto" and not closed_form_applies(robot)):
+    ruled_out = robot.description is not None and robot.description.closed_form is False
+    if method == "continuation" or (method == "auto" and ruled_out):
         return ContinuationGenerator.from_robot(robot, continuation)
     if geometry is None:
         try:

@@ -140,7 +140,12 @@ def test_continuation_on_a_generic_chain(robot):
     assert _pose_error(arm, linked.samples.q, poses[linked.samples.target]).max() < 1e-9
     smm = compute_smm_batch(arm, poses, max_gap_rad=MAX_GAP, generator=linked)
     assert _nearest(q, np.arange(60), smm.q, smm.target).max() <= 0.03
-    assert np.all(smm.arc_weight >= 0) and np.all(smm.arc_weight <= MAX_GAP * np.sqrt(7))
+    # an in-limit sample stands for at most half of each of its two edges (each <= MAX_GAP in
+    # max-norm); a sample outside the limits next to a limit crossing also takes the outside
+    # piece of the crossed edge (the crossing sample stands for in-limit length only)
+    w, inside = smm.arc_weight, smm.within_limits
+    assert np.all(w >= 0) and np.all(w[inside] <= MAX_GAP * np.sqrt(7))
+    assert np.all(w <= 1.5 * MAX_GAP * np.sqrt(7))
 
 
 def test_method_dispatch_and_settings(robot):
