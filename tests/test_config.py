@@ -179,8 +179,12 @@ BAD = [
 
 @pytest.mark.parametrize(("cfg", "message"), BAD, ids=[m for _, m in BAD])
 def test_bad_config_is_refused(cfg: dict, message: str) -> None:
+    """As the workflow checks at its start: the schema and semantic checks, then what the
+    settings classes of the jobs refuse (study.config_checks)."""
+    from smmdesign.study.config_checks import check_config
+
     with pytest.raises(ConfigError) as info:
-        validate_config(cfg)
+        check_config(validate_config(cfg))
     assert message in str(info.value)
 
 

@@ -25,15 +25,9 @@ from jsonschema import Draft202012Validator, validators
 from smmdesign.design.settings import DesignSettings
 from smmdesign.environment.environment import from_config as environment_from_config
 from smmdesign.errors import ConfigError
-from smmdesign.optimize.baseline_settings import BaselineSettings
-from smmdesign.optimize.landscape import LandscapeSettings
-from smmdesign.optimize.pso_settings import PsoSettings
-from smmdesign.render.settings import RenderSettings
 from smmdesign.robot.settings import RobotSettings
 from smmdesign.robot.urdf_check import urdf_problems
 from smmdesign.schema import package_schema, schema_default, schema_path
-from smmdesign.smm.settings import SmmSettings
-from smmdesign.study_model import StudyModel
 from smmdesign.task.settings import TaskSettings
 
 __all__ = ["schema_default", "schema_path"]  # re-exported: the schema's defaults and file
@@ -175,46 +169,7 @@ def _semantic_errors(cfg: dict[str, Any]) -> list[str]:
     except ConfigError as exc:
         out.append(str(exc))
     out += _region_errors(cfg)
-    out += _settings_errors(cfg)
     return out
-
-
-def _settings_errors(cfg: dict[str, Any]) -> list[str]:
-    """What the jobs' settings classes refuse beyond the schema: cross-field rules (e.g.
-    smm.continuation.min_rounds <= max_rounds, baseline.controller's safety < influence and
-    damper_gain * dt < influence - safety), the model as the optimizer study merges it with
-    study.model, and the landscape's sub-grid on the design space."""
-    out: list[str] = []
-    builders: list[tuple[str, Any]] = [
-        ("smm", lambda: SmmSettings.from_config(cfg["smm"])),
-        ("optimizer.pso", lambda: PsoSettings.from_config(cfg["optimizer"]["pso"])),
-        ("baseline", lambda: BaselineSettings.from_config(
-            {k: v for k, v in cfg["baseline"].items() if k != "equal_time"})),
-        ("render", lambda: RenderSettings.from_config(cfg["render"])),
-        ("metric", lambda: StudyModel.from_config(cfg)),
-        ("study.model", lambda: StudyModel.from_config(
-            {**cfg, **{name: deep_merge(cfg[name], over)
-                       for name, over in cfg["study"]["model"].items()}})),
-        ("landscape", lambda: _landscape_grid(cfg)),
-    ]
-    for where, build in builders:
-        try:
-            build()
-        except ConfigError as exc:
-            text = str(exc)
-            text = text if text.startswith("config field") else f"config field {where!r}: {text}"
-            if text not in out:  # the model repeats the smm and metric sections' errors
-                out.append(text)
-    return out
-
-
-def _landscape_grid(cfg: dict[str, Any]) -> None:
-    """The landscape's swept sub-grid, as its shard jobs build it (raises ConfigError)."""
-    if not isinstance(cfg["landscape"]["step"], dict):
-        return  # the schema's error
-    design = DesignSettings.from_config(cfg["design"])
-    settings = LandscapeSettings.from_config(cfg["landscape"])
-    settings.resolved(design.parameterization.default_landscape_step).subgrid(design.space)
 
 
 def validate_config(cfg: dict[str, Any] | None,

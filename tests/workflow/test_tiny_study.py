@@ -137,7 +137,7 @@ RERUNS = [  # one changed key -> exactly the jobs that depend on it (tiny study:
                                              "convergence": 1, **_downstream(smm=3, designs=1)}),
     ("baseline: {controller: {lam: 0.02}}", {"baseline": 1, **_downstream(smm=3, designs=1)}),
     ("design: {expert: {x: 0.2}}", {"expert": 1, **_downstream(smm=3, designs=1)}),
-    ("design: {space: {z: {min: 0.2, max: 0.95, step: 0.025}}}",
+    ("design: {space: {z: {min: 0.2, max: 0.6, step: 0.025}}}",  # the landscape step divides it
      {"optimize": 2, "baseline": 1, "convergence": 1, **_STUDY, **_LANDSCAPE,
       **_downstream(smm=9, designs=3)}),
     ("study: {seeds: [0, 2]}", {"pso_run": 2, "runs": 1, "anytime": 1, "pareto": 1}),

@@ -8,11 +8,13 @@ from smmdesign.fidelity.paper import FidelitySettings
 from smmdesign.fidelity.variants import deep_merge
 from smmdesign.fingerprint import code_fingerprint
 from smmdesign.study import rule_module
+from smmdesign.study.config_checks import check_config
 
 
 # JSON schema (with defaults) plus semantic checks; a bad config stops here with a ConfigError
 # naming the field, the value and what is allowed.
 validate_config(config, schema=Path(workflow.basedir) / "workflow/schemas/config.schema.yaml")
+check_config(config)  # what the jobs' settings classes refuse beyond the schema
 if config["fidelity"]["enabled"]:  # each variant's config, as its fidelity jobs validate it
     FidelitySettings.from_config(config["fidelity"]).check_variants(config)
 
