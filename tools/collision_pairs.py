@@ -25,7 +25,6 @@ Run: python tools/collision_pairs.py [panda iiwa7 xarm7] [--samples N]
 from __future__ import annotations
 
 import itertools
-import sys
 import tempfile
 import time
 from dataclasses import dataclass
@@ -33,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 import pybullet as pb
-from mesh_collision import MeshArm, mesh_arm
+from mesh_collision import MeshArm, mesh_arm, robots_and_samples
 
 SEED = 20261215
 N_SAMPLES = 10_000
@@ -194,13 +193,8 @@ def srdf_text(robot: str, report: PairReport, note: str, geometry: str) -> str:
 
 
 def main() -> None:
-    args = sys.argv[1:]
-    n = N_SAMPLES
-    if "--samples" in args:
-        k = args.index("--samples")
-        n = int(args[k + 1])
-        del args[k:k + 2]
-    for robot in args or ["panda", "iiwa7", "xarm7"]:
+    robots, n = robots_and_samples(N_SAMPLES)
+    for robot in robots:
         arm = load_arm(ROBOT_DIR / f"{robot}.urdf", robot)
         assert arm.mesh is not None
         geometry = arm.mesh.geometry

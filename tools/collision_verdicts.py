@@ -20,12 +20,11 @@ Run: python tools/collision_verdicts.py [panda iiwa7 xarm7] [--samples N]   (def
 
 from __future__ import annotations
 
-import sys
 import time
 from dataclasses import dataclass
 
 import numpy as np
-from mesh_collision import MeshArm, mesh_arm
+from mesh_collision import MeshArm, mesh_arm, robots_and_samples
 
 from smmdesign.environment import ground
 from smmdesign.robot import Robot
@@ -140,13 +139,8 @@ def table(v: Verdicts, names: tuple[str, ...]) -> str:
 
 
 def main() -> None:
-    args = sys.argv[1:]
-    n = N_SAMPLES
-    if "--samples" in args:
-        k = args.index("--samples")
-        n = int(args[k + 1])
-        del args[k:k + 2]
-    for robot in args or ["panda", "iiwa7", "xarm7"]:
+    robots, n = robots_and_samples(N_SAMPLES)
+    for robot in robots:
         v = verdicts(robot, n)
         model = mesh_arm(robot).robot
         print(table(v, model.link_names), flush=True)

@@ -14,6 +14,7 @@ origin) is hit when any vertex of a moving link is below z = 0 (exact for a half
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -91,3 +92,15 @@ def mesh_arm(robot: str) -> MeshArm:
     """Load a packaged arm (`panda`, `iiwa7`, `xarm7`) with its collision meshes."""
     tris = link_triangles(robot)
     return MeshArm(robot, load_robot(robot), tris, [_bvh(t) for t in tris], GEOMETRY[robot])
+
+
+def robots_and_samples(default_samples: int) -> tuple[list[str], int]:
+    """The command line of the mesh tools: `[--samples N] [ROBOT ...]` (default: every packaged
+    arm, `default_samples` configurations)."""
+    args = sys.argv[1:]
+    n = default_samples
+    if "--samples" in args:
+        k = args.index("--samples")
+        n = int(args[k + 1])
+        del args[k:k + 2]
+    return args or ["panda", "iiwa7", "xarm7"], n

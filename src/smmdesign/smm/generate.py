@@ -130,13 +130,18 @@ def closed_form_applies(robot: Robot) -> bool:
     (ik.ArmGeometry) and its description, if any, does not rule it out. The structure is checked
     even where the description says yes: a robot changed after loading (e.g. by
     dataclasses.replace) keeps its description but may have lost the structure."""
-    if robot.description is not None and robot.description.closed_form is False:
+    if _ruled_out(robot):
         return False
     try:
         ArmGeometry.from_robot(robot)
     except RobotModelError:
         return False
     return True
+
+
+def _ruled_out(robot: Robot) -> bool:
+    """True where the robot's description says the closed form does not apply."""
+    return robot.description is not None and robot.description.closed_form is False
 
 
 def make_generator(robot: Robot, method: str = "auto",
@@ -155,8 +160,7 @@ def make_generator(robot: Robot, method: str = "auto",
     """
     if method not in METHODS:
         raise ConfigError(f"smm.method must be one of {METHODS}, got {method!r}")
-    ruled_out = robot.description is not None and robot.description.closed_form is False
-    if method == "continuation" or (method == "auto" and ruled_out):
+    if method == "continuation" or (method == "auto" and _ruled_out(robot)):
         return ContinuationGenerator.from_robot(robot, continuation)
     if geometry is None:
         try:

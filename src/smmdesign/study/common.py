@@ -20,14 +20,6 @@ def read_tasks(path: PathLike) -> TaskSet:
     return TaskSet(np.asarray(ts.P, dtype=float), np.asarray(ts.C, dtype=float), ts.attrs)
 
 
-def read_targets(path: PathLike) -> tuple[np.ndarray, np.ndarray]:
-    """(P, C) world frames (N, 4, 4) of a task-set file."""
-    from smmdesign.task import read_taskset
-
-    ts = read_taskset(path)
-    return np.asarray(ts.P, dtype=float), np.asarray(ts.C, dtype=float)
-
-
 def array_hash(*arrays: np.ndarray) -> str:
     """A 16-hex-digit hash of float64 arrays (e.g. the targets a design cache was made for)."""
     h = hashlib.sha256()

@@ -20,7 +20,7 @@ from smmdesign.render.scene import design_scene
 from smmdesign.render.settings import RenderSettings
 from smmdesign.render.viewer import write_viewer
 from smmdesign.robot.settings import RobotSettings
-from smmdesign.study.common import PathLike, read_targets
+from smmdesign.study.common import PathLike, read_tasks
 from smmdesign.study.rule_log import log
 
 
@@ -30,7 +30,8 @@ def render(robot: RobotSettings, environment: Environment, settings: RenderSetti
     a three-quarter view with a top view inset (results/figures/designs/{method}.png)."""
     d = read_design_json(design)
     bases = d["parameterization"].base_poses(d["rho"])
-    P, C = read_targets(taskset)
+    tasks = read_tasks(taskset)
+    P, C = tasks.P, tasks.C
     info = json.loads(Path(summary).read_text())
     pair = pick_pair(info)
     q = np.array([[np.nan] * 7 if v is None else v for v in info["best_q"][pair]], float)
