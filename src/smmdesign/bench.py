@@ -268,16 +268,15 @@ def panda_arm_arm(env: Environment, n_pairs: int = 8) -> dict[str, float]:
     capsules alone and with the arm–arm mesh decisions (band 2 cm), one run each after a
     warm-up on one pair [s], and their success rates."""
     from smmdesign.task.settings import TaskSettings
-    from smmdesign.task.taskset import TaskSet
 
     tasks = TaskSettings().generate(env.ridge, "train")
-    some = TaskSet(tasks.P[:n_pairs], tasks.C[:n_pairs])
+    some = tasks.subset(np.arange(n_pairs), tasks.attrs)
     out: dict[str, float] = {}
     for key, band in (("capsules", 0.0), ("meshes", 0.02)):
         model = StudyModel(robot=RobotSettings(name="panda"), environment=env,
                            smm=SmmSettings(arm_arm_mesh_band=band),
                            metric=MetricSettings(arm_arm=True))
-        model.evaluate(PANDA_EXPERT, TaskSet(tasks.P[:1], tasks.C[:1]))  # loads, compiles
+        model.evaluate(PANDA_EXPERT, tasks.subset(np.arange(1), tasks.attrs))  # loads, compiles
         start = time.perf_counter()
         ev = model.evaluate(PANDA_EXPERT, some)
         out[f"panda_arm_arm_{key}_s"] = time.perf_counter() - start
