@@ -38,7 +38,8 @@ def stamp_file() -> Path:
 
 def warm(part: str) -> None:
     """One small design evaluation per code path: the closed form with tools and the arm-arm
-    check (xArm7; plus the IK kernel alone), or the continuation (Panda)."""
+    check (xArm7; plus the IK kernel alone), or the continuation (Panda) with the arm-arm
+    mesh decisions."""
     import numpy as np
 
     from smmdesign.environment import Ridge
@@ -53,8 +54,8 @@ def warm(part: str) -> None:
     rho = np.array([0.3, 0.35, 0.5, 90.0, 25.0])
     settings = SmmSettings(2.0, 0.1)
     if part == "continuation":
-        StudyModel(RobotSettings(name="panda"), smm=settings,
-                   metric=MetricSettings(arm_arm=False)).evaluate(rho, tasks)
+        StudyModel(RobotSettings(name="panda"), smm=SmmSettings(2.0, 0.1, arm_arm_mesh_band=0.02),
+                   metric=MetricSettings(arm_arm=True)).evaluate(rho, tasks)
         return
     from smmdesign.smm.backend import select_backend
     from smmdesign.smm.closed_form.ik import ArmGeometry

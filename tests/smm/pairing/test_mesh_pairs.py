@@ -55,3 +55,24 @@ def test_two_pandas_fit_at_the_expert_design_on_the_meshes(expert_pair) -> None:
             assert not collide(parts, i, parts.transform(poses[0][i], i), parts, j,
                                parts.transform(poses[1][j], j)), (i, j)
     assert robot.within_limits(ev.best_q[0]).all()
+
+
+def test_hull_proofs_change_no_verdict(expert_pair, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The same results with every mesh decision taken by coal (no separation proofs), on the
+    first 8 training pairs (pairs 3 and 6 fit)."""
+    import smmdesign.smm.pairing.mesh_decision as mesh_decision
+
+    rho, _ = expert_pair
+    cfg = load_config(["config/config.yaml", "config/panda.yaml"])
+    model = _model(0.02)
+    ts = TaskSettings.from_config(cfg["tasks"]).generate(model.environment.ridge, "train")
+    some = ts.subset(np.arange(8), ts.attrs)
+    fast = model.evaluate(rho, some)
+    monkeypatch.setattr(mesh_decision, "hulls_apart",
+                        lambda *args: np.zeros(args[10].size, dtype=bool))
+    slow = model.evaluate(rho, some)
+    assert fast.pair_feasible.sum() >= 2
+    np.testing.assert_array_equal(fast.pair_feasible, slow.pair_feasible)
+    np.testing.assert_allclose(fast.compatible_fraction, slow.compatible_fraction, rtol=1e-12)
+    np.testing.assert_allclose(fast.pair_md, slow.pair_md, rtol=1e-12)
+    np.testing.assert_array_equal(fast.pair_m, slow.pair_m)

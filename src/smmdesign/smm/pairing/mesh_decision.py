@@ -19,11 +19,14 @@ per target pair. (Capsule pairs touching by more stay contacts: a cost bound, co
 
 from __future__ import annotations
 
+import functools
+
 import coal
 import numpy as np
 
 from smmdesign.robot.model import Robot
 from smmdesign.smm.mesh_verdict import Parts, collide, parts_of
+from smmdesign.smm.pairing.hull_separation_kernel import hulls_apart
 from smmdesign.smm.segment_distance import segment_distance
 
 _ROUNDING = 1e-9  # [m] added to the rigid parts' deviation: rounding of the poses
@@ -54,7 +57,8 @@ def touch_rigid_meshes(parts: tuple[Parts, Parts], poses: tuple[np.ndarray, np.n
                        ends: tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]],
                        radii: tuple[np.ndarray, np.ndarray], apart: np.ndarray,
                        rigid_links: tuple[int, ...]) -> tuple[np.ndarray, np.ndarray]:
-    """Samples of arm 0 that touch arm 1's rigid parts in every sample of arm 1, on the meshes.
+    """Samples of arm 0 that touch arm 1's rigid parts in every sample of arm 1, on the meshes
+    (part pairs a plane separates by more than the margin are apart; coal decides the rest).
 
     Args:
         parts: The two arms' parts.
@@ -93,24 +97,31 @@ def touch_rigid_meshes(parts: tuple[Parts, Parts], poses: tuple[np.ndarray, np.n
     rigid0 = np.isin(p0.link[u0], rigid_links)
     own_dev = _deviation(poses[0][todo], _extent(p0, a0[todo[0]], b0[todo[0]],
                                                  poses[0][todo[0], 7]), rigid_links)
+    # Every open part pair, as (sample, part of arm 0, part of arm 1): a rigid part of this arm
+    # against a rigid one of the other is the same for every sample (its sample todo[0]).
+    s_i, x_i, y_i = np.nonzero(open_)
+    same = rigid0[x_i]
+    k_i = np.where(same, todo[0], todo[s_i])
+    margin = np.where(same, dev + own_dev, dev)
+    (v0, vp0, pr0), (v1, vp1, pr1) = hull_points(p0), hull_points(p1)
+    pa, pb = u0[x_i], u1[y_i]
+    apart_i = hulls_apart(poses[0], p0.link, v0, vp0, pr0, poses[1], p1.link, v1, vp1, pr1,
+                          k_i, pa, np.zeros_like(k_i), pb, margin)
     cache: dict[tuple[int, int], bool] = {}
     hit = sure.copy()
-    for s in np.flatnonzero(open_.any(axis=(1, 2))):
-        k = todo[s]
-        for x, y in zip(*np.nonzero(open_[s]), strict=True):
-            p, q = int(u0[x]), int(u1[y])
-            if rigid0[x]:  # rigid against rigid: one decision for every sample
-                if (p, q) not in cache:
-                    cache[(p, q)] = collide(p0, p, p0.transform(poses[0][todo[0], p0.link[p]], p),
-                                            p1, q, p1.transform(poses[1][0, p1.link[q]], q),
-                                            dev + own_dev)
-                touch = cache[(p, q)]
-            else:
-                touch = collide(p0, p, p0.transform(poses[0][k, p0.link[p]], p),
-                                p1, q, p1.transform(poses[1][0, p1.link[q]], q), dev)
-            if touch:
-                hit[s] = True
-                break
+    for z in np.flatnonzero(~apart_i).tolist():
+        s = int(s_i[z])
+        if hit[s]:
+            continue
+        p, q, k = int(pa[z]), int(pb[z]), int(k_i[z])
+        if same[z] and (p, q) in cache:
+            hit[s] = cache[(p, q)]
+            continue
+        touch = collide(p0, p, p0.transform(poses[0][k, p0.link[p]], p),
+                        p1, q, p1.transform(poses[1][0, p1.link[q]], q), float(margin[z]))
+        if same[z]:
+            cache[(p, q)] = touch
+        hit[s] = touch
     dead[todo] = hit
     return dead, ~dead
 
@@ -153,20 +164,47 @@ class TargetMeshes:
                    open_caps: np.ndarray) -> np.ndarray:
         """(U,) bool: sample pairs (i0[u], i1[u]) whose meshes are apart on every part pair of
         their open capsule pairs (open_caps[ptr[u]:ptr[u + 1]], p = c * C1 + d: the pair
-        kernel's capsule pairs touching within their band)."""
-        n1 = self.parts[1].of_capsule.size
-        part0 = self.parts[0].of_capsule[open_caps // n1].tolist()
-        part1 = self.parts[1].of_capsule[open_caps % n1].tolist()
-        bounds = ptr.tolist()
+        kernel's capsule pairs touching within their band). Part pairs whose hulls a plane
+        separates (hull_separation_kernel.py) are apart; coal decides the others."""
+        parts0, parts1 = self.parts
+        n1 = parts1.of_capsule.size
+        u = np.repeat(np.arange(i0.size), np.diff(ptr))
+        n_p0, n_p1 = parts0.link.size, parts1.link.size
+        key = np.unique((u * n_p0 + parts0.of_capsule[open_caps // n1]) * n_p1
+                        + parts1.of_capsule[open_caps % n1])
+        u, p, q = key // (n_p0 * n_p1), key // n_p1 % n_p0, key % n_p1
+        k0, k1 = i0[u], i1[u]
+        (v0, vp0, r0), (v1, vp1, r1) = hull_points(parts0), hull_points(parts1)
+        apart = hulls_apart(self.poses[0], parts0.link, v0, vp0, r0, self.poses[1], parts1.link,
+                            v1, vp1, r1, k0, p, k1, q, np.zeros(k0.size))
         ok = np.ones(i0.size, dtype=bool)
-        for u, (k0, k1) in enumerate(zip(i0.tolist(), i1.tolist(), strict=True)):
-            lo, hi = bounds[u], bounds[u + 1]
-            for p, q in set(zip(part0[lo:hi], part1[lo:hi], strict=True)):
-                if collide(self.parts[0], p, self.transform(0, k0, p), self.parts[1], q,
-                           self.transform(1, k1, q)):
-                    ok[u] = False
-                    break
+        for x in np.flatnonzero(~apart).tolist():
+            w = int(u[x])
+            if ok[w]:
+                pa, pb = int(p[x]), int(q[x])
+                ok[w] = not collide(parts0, pa, self.transform(0, int(k0[x]), pa), parts1, pb,
+                                    self.transform(1, int(k1[x]), pb))
         return ok
+
+
+@functools.lru_cache(maxsize=16)
+def hull_points(parts: Parts) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Each part as points in its link frame with a radius: a mesh's hull vertices (radius 0),
+    a tool capsule's two ends (its radius). Returns the points (V, 3), each part's row offsets
+    (P + 1,) and the radii (P,) [m]."""
+    points, radius = [], []
+    for p, v in enumerate(parts.vertices):
+        if v is not None:
+            points.append(np.asarray(v, dtype=float))
+            radius.append(0.0)
+            continue
+        cap = parts.geometry[p]
+        half = parts.local[p, :3, 2] * float(cap.halfLength)
+        centre = parts.local[p, :3, 3]
+        points.append(np.stack([centre - half, centre + half]))
+        radius.append(float(cap.radius))
+    ptr = np.concatenate([[0], np.cumsum([len(x) for x in points])]).astype(np.int64)
+    return np.ascontiguousarray(np.concatenate(points)), ptr, np.array(radius)
 
 
 class PairMeshes:
