@@ -110,15 +110,16 @@ robustness:                       # build tolerances of the mount (smmdesign.des
   seed: 0                         # the same builds for every design
 
 study:                            # the optimizer study: one PSO run per (metric, budget, seed)
-  model:                          # merged into robot/environment/metric for the study and the
-    metric: {arm_arm: false}      #   landscape: the paper's model (10,000 designs; the full
-    robot: {tools: null}          #   model: 2.5x per design, ~25 min in all); {} = ours
+  model: {}                       # merged into robot/environment/metric for the study and the
+  #                               #   landscape: {} = the study's own (full) model; the paper's:
+  #                               #   {metric: {arm_arm: false}, robot: {tools: null}}
   metrics: [MD, M]                # optimizer metrics studied
   budgets:                        # particles x iterations; the first is the paper's
     - {n_particles: 30, iterations: 10}
     - {n_particles: 30, iterations: 15}
     - {n_particles: 30, iterations: 25}
-  seeds: [0, 1, 2, 3, 4]          # swarm seeds
+  seeds: [0, 1, 2]                # swarm seeds (3 keep the default run within 20 minutes in
+  #                               #   the full model; 5 for a tighter spread)
 
 landscape:                        # grid sweep of a sub-grid of design.space, in shards
   step: {}                        # sub-grid step per field, multiples of the grid; {} = the

@@ -19,7 +19,10 @@ baseline:
     q_start: [0.0, -0.3, 0.0, 0.9, 0.0, 1.2, 0.0]  # so that their numbers stay; null = the
   #                               #   iiwa's ready pose (0, 0.1, 0, -1.2, 0, 1.6, 0)
 
-study:                            # a smaller optimizer study than the xArm7's (time)
+study:                            # a smaller optimizer study than the xArm7's (time), in the
+  model:                          #   paper's model: in the full model no pair fits, every
+    metric: {arm_arm: false}      #   design scores 0
+    robot: {tools: null}
   budgets:
     - {n_particles: 30, iterations: 10}
     - {n_particles: 30, iterations: 25}

@@ -146,9 +146,8 @@ RERUNS = [  # one changed key -> exactly the jobs that depend on it (tiny study:
     ("robot: {tool_offset: [0.0, 0.0, 0.15]}", _SCORING),
     ("environment: {ground: false}", _SCORING),
     ("metric: {pepper_arm: 1}", _SCORING),
-    # the optimizer study and the landscape run in study.model (the paper's: arm_arm false)
-    ("metric: {arm_arm: false}", {k: v for k, v in _SCORING.items()
-                                  if k not in ("baseline", *_STUDY, *_LANDSCAPE)}),
+    # the optimizer study and the landscape run in the study's model too (study.model {})
+    ("metric: {arm_arm: false}", {k: v for k, v in _SCORING.items() if k != "baseline"}),
     ("optimizer: {pso: {inertia: 0.6}}", {"optimize": 2, "convergence": 1, **_STUDY,
                                           **_downstream(smm=4, designs=2)}),
     ("optimizer: {expected: {n_pairs: 5}}", {"expected_tasks": 1, "optimize": 1,
@@ -169,7 +168,7 @@ RERUNS = [  # one changed key -> exactly the jobs that depend on it (tiny study:
                              "figures": 1, **_FIDELITY}),
     ("evaluation: {resamples: 500}", {"metrics": 1, "comparisons": 1, "figures": 1,
                                       "fidelity": 1}),
-    ("study: {model: {metric: {arm_arm: true}}}",
+    ("study: {model: {metric: {arm_arm: false}}}",  # the paper's model for the study
      {**_STUDY, **_LANDSCAPE, "landscape_figure": 1, "pareto": 1}),
     ("fidelity: {variants: [{name: facing+full_axis, override: {tasks: "
      "{region: {side: facing}}}}]}", {"fidelity_job": 2, "fidelity": 1}),

@@ -909,17 +909,14 @@ properties:
       model:
         description: >
           A partial config (sections robot, environment, metric) merged into the study's for
-          every job of the optimizer study and the landscape. The default is the paper's model
-          (no arm-arm check, point tools): these jobs evaluate about 10,000 designs, and the
-          full model costs 2.3–2.7 times more per PSO design and 1.7 times more per
-          landscape design, about 25 minutes for the default run instead of 17 (docs: performance).
-          {} (in the config file; an overlay file can only add keys) runs them in the
-          study's own model, sharing the main PSO runs' design caches.
+          every job of the optimizer study and the landscape. The default {} runs them in the
+          study's own model (the full model of the default config: arm-arm check, tools),
+          sharing the main PSO runs' design caches; {metric: {arm_arm: false}, robot:
+          {tools: null}} is the paper's model (point tools, no arm-arm check; cheaper per
+          design, docs: performance).
         type: object
         additionalProperties: false
-        default:
-          metric: {arm_arm: false}
-          robot: {tools: null}
+        default: {}
         properties:
           robot: {type: object, default: {}, description: Merged into robot.}
           environment: {type: object, default: {}, description: Merged into environment.}
