@@ -106,7 +106,50 @@ def pair_compatibility(robots: tuple[Robot, Robot], bases_in_world: np.ndarray,
     Returns:
         The per-pair results.
     """
-    from smmdesign.smm.pairing.arm_arm_kernel import capsule_ends, pair_kernel, touch_rigid
+    if mesh_band > 0.0:
+        return _with_meshes(robots, bases_in_world, smms, paper_md, paper_m, best_only,
+                            mesh_band)
+    from smmdesign.smm.pairing.arm_arm_kernel import all_pairs_kernel
+
+    (order0, start0), (order1, start1) = (feasible_by_target(s) for s in smms)
+    rigid = [np.isin(r.capsules.link, RIGID_LINKS) for r in robots]
+    arm_args = []
+    for k in range(2):
+        fixed, base, link, cap_a, cap_b = _capsule_frame(robots[k], bases_in_world[k])
+        arm_args += [fixed, np.ascontiguousarray(base), link, cap_a, cap_b,
+                     robots[k].capsules.radius, rigid[k]]
+    out, best_ij, visited = all_pairs_kernel(
+        *(np.ascontiguousarray(x.q, dtype=float) for x in smms), order0, start0, order1, start1,
+        *(np.ascontiguousarray(x.arc_weight, dtype=float) for x in smms),
+        *(np.ascontiguousarray(x.mu, dtype=float) for x in smms), *arm_args, best_only)
+    feasible = out[:, 0] > 0.0
+    best_q = np.full((out.shape[0], 2, 7), np.nan)
+    best_q[feasible, 0] = smms[0].q[best_ij[feasible, 0]]
+    best_q[feasible, 1] = smms[1].q[best_ij[feasible, 1]]
+    m_pair, frac, md_arms = out[:, 2].copy(), out[:, 1].copy(), out[:, 3:5].copy()
+    if best_only:
+        frac[:] = np.nan
+        md_arms[:] = np.nan
+        return PairCompatibility(feasible, frac, m_pair, np.full(frac.shape, np.nan), md_arms,
+                                 best_q, visited)
+    every = feasible & np.isnan(md_arms[:, 0])  # every pair compatible: the paper's values
+    md_arms[every] = paper_md[every]
+    m_pair[every] = paper_m[every].min(axis=1)
+    return PairCompatibility(feasible, frac, m_pair, md_arms.min(axis=1), md_arms, best_q,
+                             visited)
+
+
+def _with_meshes(robots: tuple[Robot, Robot], bases_in_world: np.ndarray,
+                 smms: tuple[SMM, SMM], paper_md: np.ndarray, paper_m: np.ndarray,
+                 best_only: bool, mesh_band: float) -> PairCompatibility:
+    """pair_compatibility with the contacts decided on the meshes (mesh_band > 0)."""
+    from smmdesign.smm.pairing.arm_arm_kernel import (
+        capsule_ends,
+        pair_kernel,
+        pair_values,
+        touch_rigid,
+    )
+    from smmdesign.smm.pairing.mesh_decision import PairMeshes
 
     n = smms[0].n_targets
     feasible = np.zeros(n, dtype=bool)
@@ -118,15 +161,10 @@ def pair_compatibility(robots: tuple[Robot, Robot], bases_in_world: np.ndarray,
     both = (np.diff(start0) > 0) & (np.diff(start1) > 0)
     r0, r1 = robots[0].capsules.radius, robots[1].capsules.radius
     frame0, frame1 = (_capsule_frame(r, b) for r, b in zip(robots, bases_in_world, strict=True))
-    meshes = None
-    rigid_links = RIGID_LINKS
-    if mesh_band > 0.0:  # the mesh decisions take link 6 as moving (it turns with q7)
-        from smmdesign.smm.pairing.mesh_decision import PairMeshes
-
-        rigid_links = MESH_RIGID_LINKS
-        meshes = PairMeshes.of(robots, bases_in_world, rigid_links, mesh_band)
+    rigid_links = MESH_RIGID_LINKS  # the mesh decisions take link 6 as moving (q7 turns it)
+    meshes = PairMeshes.of(robots, bases_in_world, rigid_links, mesh_band)
     rigid = [np.isin(r.capsules.link, rigid_links) for r in robots]
-    band = meshes.band if meshes is not None else np.zeros((r0.size, r1.size))
+    band = meshes.band
     for i in np.flatnonzero(both):
         idx0, idx1 = order0[start0[i]:start0[i + 1]], order1[start1[i]:start1[i + 1]]
         a0, b0 = capsule_ends(smms[0].q[idx0], *frame0)
@@ -136,11 +174,9 @@ def pair_compatibility(robots: tuple[Robot, Robot], bases_in_world: np.ndarray,
         # Samples touching the other arm's near-rigid parts (RIGID_LINKS) in all its samples.
         dead0, apart0 = touch_rigid(a0, b0, r0, a1, b1, r1, rigid[1])
         dead1, apart1 = touch_rigid(a1, b1, r1, a0, b0, r0, rigid[0])
-        target = (meshes.target(smms[0].q[idx0], smms[1].q[idx1]) if meshes is not None
-                  else None)
-        if target is not None:
-            dead0, apart0, dead1, apart1 = target.rigid(((a0, b0), (a1, b1)), (r0, r1),
-                                                        (apart0, apart1))
+        target = meshes.target(smms[0].q[idx0], smms[1].q[idx1])
+        dead0, apart0, dead1, apart1 = target.rigid(((a0, b0), (a1, b1)), (r0, r1),
+                                                    (apart0, apart1))
         live0, live1 = ~dead0, ~dead1
         if not (live0.any() and live1.any()):
             continue
@@ -155,7 +191,7 @@ def pair_compatibility(robots: tuple[Robot, Robot], bases_in_world: np.ndarray,
         (s[live0], t[live1], s_count[live0], t_count[live1], best, bi, bj, visited[i], und,
          open_caps) = pair_kernel(a0[live0], b0[live0], r0, w0[live0], mu0[live0], a1[live1],
                                   b1[live1], r1, w1[live1], mu1[live1], skip, best_only, band)
-        if target is not None and und.shape[0] > 1:  # sample pairs within the band: meshes
+        if und.shape[0] > 1:  # sample pairs within the band: meshes
             u0, u1 = np.flatnonzero(live0)[und[:-1, 0]], np.flatnonzero(live1)[und[:-1, 1]]
             ok = target.compatible(u0, u1, und[:, 2], open_caps)
             u0, u1, und = u0[ok], u1[ok], und[:-1][ok]
@@ -177,19 +213,10 @@ def pair_compatibility(robots: tuple[Robot, Robot], bases_in_world: np.ndarray,
             md_arms[i] = np.nan
             m_pair[i] = best
             continue
-        if s_count.sum() == idx0.size * idx1.size:  # every pair compatible: the paper's values
-            frac[i] = 1.0
-            md_arms[i] = paper_md[i]
-            md_pair[i] = paper_md[i].min()
-            m_pair[i] = paper_m[i].min()
-            continue
-        compat = float(w0 @ s)
-        frac[i] = compat / (w0.sum() * w1.sum())
-        if compat <= 0.0:  # only zero-weight samples are compatible: unit weights instead
-            w0, w1, s, t, compat = np.ones_like(w0), np.ones_like(w1), s_count, t_count, 1.0
-        md_arms[i] = (w0 * mu0) @ s / float(w0 @ s), (w1 * mu1) @ t / float(w1 @ t)
+        frac[i], md0, md1, every = pair_values(s, t, s_count, t_count, w0, w1, mu0, mu1)
+        md_arms[i] = paper_md[i] if every else (md0, md1)
         md_pair[i] = md_arms[i].min()
-        m_pair[i] = best
+        m_pair[i] = paper_m[i].min() if every else best
     if best_only:
         frac[:], md_pair[:], md_arms[:] = np.nan, np.nan, np.nan
     return PairCompatibility(feasible, frac, m_pair, md_pair, md_arms, best_q, visited)

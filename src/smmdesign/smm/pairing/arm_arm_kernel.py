@@ -191,8 +191,9 @@ def pair_kernel(a0: np.ndarray, b0: np.ndarray, r0: np.ndarray, w0: np.ndarray,
         # test for any pair, listed or not): most blocks touch, and mostly on the same pair.
         c = hot // c1
         d = hot - c * c1
+        hot_g = math.nan  # the hot pair's clearance at this node pair, once computed
         if _may_touch(sph0, sph1, dev0, dev1, r0, r1, h0, h1, ni, nj, c, d):
-            g = segment_distance_scalar(a0[ri, c, 0], a0[ri, c, 1], a0[ri, c, 2],
+            hot_g = g = segment_distance_scalar(a0[ri, c, 0], a0[ri, c, 1], a0[ri, c, 2],
                                         b0[ri, c, 0], b0[ri, c, 1], b0[ri, c, 2],
                                         a1[rj, d, 0], a1[rj, d, 1], a1[rj, d, 2],
                                         b1[rj, d, 0], b1[rj, d, 1], b1[rj, d, 2]) - (r0[c] + r1[d])
@@ -219,10 +220,13 @@ def pair_kernel(a0: np.ndarray, b0: np.ndarray, r0: np.ndarray, w0: np.ndarray,
                 out += 1
                 e0, e1 = max(e0, dev0[ni, c]), max(e1, dev1[nj, d])
                 continue
-            g = segment_distance_scalar(a0[ri, c, 0], a0[ri, c, 1], a0[ri, c, 2],
-                                        b0[ri, c, 0], b0[ri, c, 1], b0[ri, c, 2],
-                                        a1[rj, d, 0], a1[rj, d, 1], a1[rj, d, 2],
-                                        b1[rj, d, 0], b1[rj, d, 1], b1[rj, d, 2]) - rr
+            if p == hot and not math.isnan(hot_g):
+                g = hot_g  # computed by the hot test above (the same operations)
+            else:
+                g = segment_distance_scalar(a0[ri, c, 0], a0[ri, c, 1], a0[ri, c, 2],
+                                            b0[ri, c, 0], b0[ri, c, 1], b0[ri, c, 2],
+                                            a1[rj, d, 0], a1[rj, d, 1], a1[rj, d, 2],
+                                            b1[rj, d, 0], b1[rj, d, 1], b1[rj, d, 2]) - rr
             if g - e > 0.0:
                 continue
             if g + e <= -band[c, d]:
@@ -481,3 +485,133 @@ def capsule_ends(q: np.ndarray, fixed: np.ndarray, base: np.ndarray, cap_link: n
                 b[k, c, 2] = r20 * x + r21 * y + r22 * z + p2
                 j += 1
     return a, b
+
+
+@njit(cache=True, error_model="numpy")
+def pair_values(s: np.ndarray, t: np.ndarray, s_count: np.ndarray, t_count: np.ndarray,
+                w0: np.ndarray, w1: np.ndarray, mu0: np.ndarray, mu1: np.ndarray
+                ) -> tuple[float, float, float, bool]:  # pragma: no cover
+    """Compatible fraction, MD_arm0, MD_arm1 of one target pair from the kernel's sums over
+    all samples (w0, w1 the weights, unit ones for a set of zero length), and whether every
+    sample pair is compatible (then the paper's values apply, the other three unused)."""
+    n0, n1 = s.size, t.size
+    if s_count.sum() == n0 * n1:
+        return 1.0, 0.0, 0.0, True
+    compat = np.dot(w0, s)  # BLAS, as numpy's w0 @ s
+    frac = compat / (_pairwise_sum(w0) * _pairwise_sum(w1))
+    if compat <= 0.0:  # only zero-weight samples are compatible: unit weights instead
+        w0, w1, s, t = np.ones(n0), np.ones(n1), s_count, t_count
+    num0, den0 = np.dot(w0 * mu0, s), np.dot(w0, s)
+    num1, den1 = np.dot(w1 * mu1, t), np.dot(w1, t)
+    return frac, num0 / den0, num1 / den1, False
+
+
+@njit(cache=True, error_model="numpy")
+def _pairwise_sum(x: np.ndarray) -> float:  # pragma: no cover
+    """Sum of x (1-D) by numpy's pairwise summation (blocks of 8 lanes below 128 elements)."""
+    n = x.size
+    if n < 8:
+        total = 0.0
+        for k in range(n):
+            total += x[k]
+        return total
+    if n <= 128:
+        r = np.empty(8)
+        for j in range(8):
+            r[j] = x[j]
+        for k in range(8, n - n % 8, 8):
+            for j in range(8):
+                r[j] += x[k + j]
+        total = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]))
+        for k in range(n - n % 8, n):
+            total += x[k]
+        return total
+    half = (n // 2) - (n // 2) % 8
+    return _pairwise_sum(x[:half]) + _pairwise_sum(x[half:])
+
+
+@njit(cache=True, error_model="numpy")
+def _rows(x: np.ndarray, keep: np.ndarray) -> np.ndarray:  # pragma: no cover
+    """x[keep] for a (n, C, 3) array and a (k,) index array."""
+    out = np.empty((keep.size, x.shape[1], 3))
+    for k in range(keep.size):
+        out[k] = x[keep[k]]
+    return out
+
+
+@njit(cache=True, error_model="numpy")
+def all_pairs_kernel(q0: np.ndarray, q1: np.ndarray, order0: np.ndarray, start0: np.ndarray,
+                     order1: np.ndarray, start1: np.ndarray, arc0: np.ndarray,
+                     arc1: np.ndarray, mu0_all: np.ndarray, mu1_all: np.ndarray,
+                     fixed0: np.ndarray, base0: np.ndarray, link0: np.ndarray, ca0: np.ndarray,
+                     cb0: np.ndarray, r0: np.ndarray, rigid0: np.ndarray, fixed1: np.ndarray,
+                     base1: np.ndarray, link1: np.ndarray, ca1: np.ndarray, cb1: np.ndarray,
+                     r1: np.ndarray, rigid1: np.ndarray, best_only: bool
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                np.ndarray, np.ndarray]:  # pragma: no cover
+    """The capsule arm–arm check of every target pair in one compiled loop (arm_arm.py's
+    pair_compatibility without mesh decisions): per pair capsule ends, touch_rigid both ways,
+    pair_kernel on the live samples and pair_values.
+
+    Returns:
+        out (N, 5): feasible (0/1), compatible fraction, M_pair, MD_arm0, MD_arm1 (the last
+        two NaN where every pair is compatible: the paper's values apply, frac 1);
+        best (N, 2) int64: the best pair's sample indices (-1 where none); visited (N,).
+    """
+    n = start0.size - 1
+    out = np.zeros((n, 5))
+    best_ij = np.full((n, 2), -1, dtype=np.int64)
+    visited = np.zeros(n, dtype=np.int64)
+    c0, c1 = r0.size, r1.size
+    band = np.zeros((c0, c1))
+    for i in range(n):
+        lo0, hi0, lo1, hi1 = start0[i], start0[i + 1], start1[i], start1[i + 1]
+        if hi0 == lo0 or hi1 == lo1:
+            continue
+        idx0, idx1 = order0[lo0:hi0], order1[lo1:hi1]
+        m0, m1 = idx0.size, idx1.size
+        qa, qb = np.empty((m0, 7)), np.empty((m1, 7))
+        w0, w1 = np.empty(m0), np.empty(m1)
+        mu0, mu1 = np.empty(m0), np.empty(m1)
+        for k in range(m0):
+            qa[k] = q0[idx0[k]]
+            w0[k], mu0[k] = arc0[idx0[k]], mu0_all[idx0[k]]
+        for k in range(m1):
+            qb[k] = q1[idx1[k]]
+            w1[k], mu1[k] = arc1[idx1[k]], mu1_all[idx1[k]]
+        if not w0.sum() > 0:
+            w0 = np.ones(m0)
+        if not w1.sum() > 0:
+            w1 = np.ones(m1)
+        a0, b0 = capsule_ends(qa, fixed0, base0, link0, ca0, cb0)
+        a1, b1 = capsule_ends(qb, fixed1, base1, link1, ca1, cb1)
+        dead0, apart0 = touch_rigid(a0, b0, r0, a1, b1, r1, rigid1)
+        dead1, apart1 = touch_rigid(a1, b1, r1, a0, b0, r0, rigid0)
+        live0, live1 = np.flatnonzero(~dead0), np.flatnonzero(~dead1)
+        if live0.size == 0 or live1.size == 0:
+            continue
+        skip = np.zeros((c0, c1), dtype=np.bool_)
+        if apart0[live0].all():
+            for d in range(c1):
+                if rigid1[d]:
+                    skip[:, d] = True
+        if apart1[live1].all():
+            for c in range(c0):
+                if rigid0[c]:
+                    skip[c, :] = True
+        sl, tl, scl, tcl, best, bi, bj, visited[i], _, _ = pair_kernel(
+            _rows(a0, live0), _rows(b0, live0), r0, w0[live0], mu0[live0], _rows(a1, live1),
+            _rows(b1, live1), r1, w1[live1], mu1[live1], skip, best_only, band)
+        if bi < 0:
+            continue
+        out[i, 0] = 1.0
+        out[i, 2] = best
+        best_ij[i, 0], best_ij[i, 1] = idx0[live0[bi]], idx1[live1[bj]]
+        if best_only:
+            continue
+        s, t, sc, tc = np.zeros(m0), np.zeros(m1), np.zeros(m0), np.zeros(m1)
+        s[live0], sc[live0], t[live1], tc[live1] = sl, scl, tl, tcl
+        frac, md0, md1, every = pair_values(s, t, sc, tc, w0, w1, mu0, mu1)
+        out[i, 1] = frac
+        out[i, 3], out[i, 4] = (np.nan, np.nan) if every else (md0, md1)
+    return out, best_ij, visited
