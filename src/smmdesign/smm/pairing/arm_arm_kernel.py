@@ -586,9 +586,12 @@ def all_pairs_kernel(q0: np.ndarray, q1: np.ndarray, order0: np.ndarray, start0:
         a0, b0 = capsule_ends(qa, fixed0, base0, link0, ca0, cb0)
         a1, b1 = capsule_ends(qb, fixed1, base1, link1, ca1, cb1)
         dead0, apart0 = touch_rigid(a0, b0, r0, a1, b1, r1, rigid1)
+        live0 = np.flatnonzero(~dead0)
+        if live0.size == 0:  # no compatible pair: arm 1's test is not needed
+            continue
         dead1, apart1 = touch_rigid(a1, b1, r1, a0, b0, r0, rigid0)
-        live0, live1 = np.flatnonzero(~dead0), np.flatnonzero(~dead1)
-        if live0.size == 0 or live1.size == 0:
+        live1 = np.flatnonzero(~dead1)
+        if live1.size == 0:
             continue
         skip = np.zeros((c0, c1), dtype=np.bool_)
         if apart0[live0].all():
