@@ -196,6 +196,26 @@ def _parts(meshes: LinkMeshes, tool: tuple[bytes, bytes, bytes, bytes]) -> Parts
                  np.arange(8 + n_tool) < 8)
 
 
+@functools.lru_cache(maxsize=16)
+def hull_points(parts: Parts) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Each part as points in its link frame with a radius: a mesh's hull vertices (radius 0),
+    a tool capsule's two ends (its radius). Returns the points (V, 3), each part's row offsets
+    (P + 1,) and the radii (P,) [m]."""
+    points, radius = [], []
+    for p, v in enumerate(parts.vertices):
+        if v is not None:
+            points.append(np.asarray(v, dtype=float))
+            radius.append(0.0)
+            continue
+        cap = parts.geometry[p]
+        half = parts.local[p, :3, 2] * float(cap.halfLength)
+        centre = parts.local[p, :3, 3]
+        points.append(np.stack([centre - half, centre + half]))
+        radius.append(float(cap.radius))
+    ptr = np.concatenate([[0], np.cumsum([len(x) for x in points])]).astype(np.int64)
+    return np.ascontiguousarray(np.concatenate(points)), ptr, np.array(radius)
+
+
 def collide(parts_p: Parts, p: int, tf_p: coal.Transform3s, parts_q: Parts, q: int,
             tf_q: coal.Transform3s, margin: float = 0.0) -> bool:
     """Whether part p (at tf_p) and part q (at tf_q) intersect, or come within `margin` [m]."""

@@ -37,3 +37,24 @@ def test_compiled_mesh_filter_equals_the_reference(name: str) -> None:
     assert (fast[2] & ~caps[2]).sum() > 0 or name == "xarm7"
     assert (fast[3] & ~caps[3]).sum() > 0
     assert (~fast[3] & fast[1]).sum() > 20  # and reject others
+
+
+@pytest.mark.parametrize("name,n", [("xarm7", 1200), ("panda", 1200), ("iiwa7", 12000)])
+def test_hull_proofs_change_no_self_collision_verdict(name: str, n: int,
+                                                      monkeypatch: pytest.MonkeyPatch) -> None:
+    """Self-collision decided with the separating-plane proofs equals coal alone on every open
+    part pair, on random in-limit configurations (some of which the meshes decide)."""
+    from smmdesign.smm.filter import mesh_decision
+    from smmdesign.smm.mesh_verdict import parts_of
+
+    robot = load_robot(name)
+    parts = parts_of(robot)
+    assert parts is not None
+    poses = robot.link_poses(robot.random_configurations(n, np.random.default_rng(6)))
+    fast = mesh_decision.self_touch(robot, parts, poses)
+    calls: list[int] = []
+    monkeypatch.setattr(mesh_decision, "hulls_apart",
+                        lambda *args: calls.append(args[10].size) or np.zeros(args[10].size, bool))
+    slow = mesh_decision.self_touch(robot, parts, poses)
+    assert calls and calls[0] >= 30, calls  # open part pairs were decided
+    assert fast.any() and np.array_equal(fast, slow)

@@ -15,7 +15,8 @@ import numpy as np
 
 from smmdesign.robot.model import Robot
 from smmdesign.smm.filter.clearance import MOVING_LINKS, Obstacle, capsule_pairs, capsules_in_base
-from smmdesign.smm.mesh_verdict import Parts, collide, parts_of, per_part
+from smmdesign.smm.hull_separation_kernel import hulls_apart
+from smmdesign.smm.mesh_verdict import Parts, collide, hull_points, parts_of, per_part
 from smmdesign.smm.segment_distance import segment_distance
 
 _CHUNK = 4096  # samples re-decided per batch (bounded memory)
@@ -36,16 +37,22 @@ def self_touch(robot: Robot, parts: Parts, link_poses: np.ndarray) -> np.ndarray
     band = parts.band(pairs[:, 0], pairs[:, 1])
     touch = (gp <= -band).any(axis=1)
     open_ = (gp <= 0.0) & ~touch[:, None]
-    for s in np.flatnonzero(open_.any(axis=1)):
-        tf: dict[int, coal.Transform3s] = {}
-        for k in np.flatnonzero(open_[s]):
-            p, q = int(pairs[k, 0]), int(pairs[k, 1])
-            for x in (p, q):
-                if x not in tf:
-                    tf[x] = parts.transform(link_poses[s, parts.link[x]], x)
-            if collide(parts, p, tf[p], parts, q, tf[q]):
-                touch[s] = True
-                break
+    # Part pairs a plane separates are apart (hull_separation_kernel.py); coal decides the rest.
+    s_i, k_i = np.nonzero(open_)
+    p_i, q_i = pairs[k_i, 0], pairs[k_i, 1]
+    v, ptr, radius = hull_points(parts)
+    apart = hulls_apart(link_poses, parts.link, v, ptr, radius, link_poses, parts.link, v, ptr,
+                        radius, s_i, p_i, s_i, q_i, np.zeros(s_i.size))
+    tf: dict[tuple[int, int], coal.Transform3s] = {}
+    for z in np.flatnonzero(~apart).tolist():
+        s = int(s_i[z])
+        if touch[s]:
+            continue
+        p, q = int(p_i[z]), int(q_i[z])
+        for x in (p, q):
+            if (s, x) not in tf:
+                tf[(s, x)] = parts.transform(link_poses[s, parts.link[x]], x)
+        touch[s] = collide(parts, p, tf[(s, p)], parts, q, tf[(s, q)])
     return touch
 
 

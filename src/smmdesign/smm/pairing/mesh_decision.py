@@ -19,14 +19,12 @@ per target pair. (Capsule pairs touching by more stay contacts: a cost bound, co
 
 from __future__ import annotations
 
-import functools
-
 import coal
 import numpy as np
 
 from smmdesign.robot.model import Robot
-from smmdesign.smm.mesh_verdict import Parts, collide, parts_of
-from smmdesign.smm.pairing.hull_separation_kernel import hulls_apart
+from smmdesign.smm.hull_separation_kernel import hulls_apart
+from smmdesign.smm.mesh_verdict import Parts, collide, hull_points, parts_of
 from smmdesign.smm.segment_distance import segment_distance
 
 _ROUNDING = 1e-9  # [m] added to the rigid parts' deviation: rounding of the poses
@@ -185,26 +183,6 @@ class TargetMeshes:
                 ok[w] = not collide(parts0, pa, self.transform(0, int(k0[x]), pa), parts1, pb,
                                     self.transform(1, int(k1[x]), pb))
         return ok
-
-
-@functools.lru_cache(maxsize=16)
-def hull_points(parts: Parts) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Each part as points in its link frame with a radius: a mesh's hull vertices (radius 0),
-    a tool capsule's two ends (its radius). Returns the points (V, 3), each part's row offsets
-    (P + 1,) and the radii (P,) [m]."""
-    points, radius = [], []
-    for p, v in enumerate(parts.vertices):
-        if v is not None:
-            points.append(np.asarray(v, dtype=float))
-            radius.append(0.0)
-            continue
-        cap = parts.geometry[p]
-        half = parts.local[p, :3, 2] * float(cap.halfLength)
-        centre = parts.local[p, :3, 3]
-        points.append(np.stack([centre - half, centre + half]))
-        radius.append(float(cap.radius))
-    ptr = np.concatenate([[0], np.cumsum([len(x) for x in points])]).astype(np.int64)
-    return np.ascontiguousarray(np.concatenate(points)), ptr, np.array(radius)
 
 
 class PairMeshes:

@@ -13,9 +13,8 @@ import pytest
 
 from smmdesign.robot import load_robot, load_xarm7
 from smmdesign.robot.tool import attach_tool, xarm_gripper
-from smmdesign.smm.mesh_verdict import Parts, collide, parts_of
-from smmdesign.smm.pairing.hull_separation_kernel import hulls_apart
-from smmdesign.smm.pairing.mesh_decision import hull_points
+from smmdesign.smm.hull_separation_kernel import hulls_apart
+from smmdesign.smm.mesh_verdict import Parts, collide, hull_points, parts_of
 
 N_CONFIGS = 150  # configuration pairs per arm, each with 64 or more part pairs
 

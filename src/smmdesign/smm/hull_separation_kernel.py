@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 SEPARATION_TOL = 1e-9  # [m] the lower bound must exceed the radii by this (rounding)
-MAX_STEPS = 64
+MAX_STEPS = 16
 
 
 @njit(cache=True, error_model="numpy")
