@@ -2,12 +2,12 @@
 
 For each results folder (a full run of config/config.yaml, config/panda.yaml, config/iiwa.yaml):
 - the optimizer study's MD runs at its largest budget (results/optimization/runs.csv, scored in
-  the study's model, by default the paper's: point tools, no arm-arm check, the same for every
-  arm): the best run's design and its train and held-out numbers, and the held-out SR* and MD*
-  as mean ± sd over the seeds;
-- the main table (results/evaluation/metrics.csv, the full model: arm-arm check on; the xArm7
-  with its tool models, the others with point tools): held-out SR* and MD* of the MD and MD-E
-  designs and of the expert's E.
+  the study's model: `study.model`, the full model for the xArm7's default config, the paper's
+  for the Panda's and the iiwa's configs): the best run's design and its train and held-out
+  numbers, and the held-out SR* and MD* as mean ± sd over the seeds;
+- the main table (results/evaluation/metrics.csv and the test set's scores, the full model:
+  arm-arm check on; the xArm7 with its tool models, the others with point tools): held-out SR*
+  and MD* and the test SR of the MD, M and SR-MD designs and of the expert's E.
 
 Run: python tools/compare_arms.py results results/panda results/iiwa > docs/arms.md
 """
@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
+
+import json
 
 import h5py
 import pandas as pd
@@ -29,6 +31,12 @@ def _robot_name(folder: Path) -> str:
         name = str(f.attrs.get("robot_name", "xarm7"))
         mount = str(f.attrs.get("parameterization", "dual_arm"))
     return name if mount == "dual_arm" else f"{name} ({mount})"
+
+
+def _study_model(folder: Path) -> str:
+    """The study's model: the main runs' ('own', sharing their design caches) or a
+    `study.model` overlay (caches of its own under optimization/)."""
+    return "overlay" if any((folder / "optimization").glob("*_cache.h5")) else "own"
 
 
 def _study_row(folder: Path) -> dict[str, str]:
@@ -54,26 +62,31 @@ def _study_row(folder: Path) -> dict[str, str]:
 def _main_table(folder: Path) -> dict[str, str]:
     summary = summarize(pd.read_csv(folder / "evaluation" / "metrics.csv"))
     out = {}
-    for method in ("MD", "MD-E", "E"):
+    for method in MAIN_METHODS:
         if method in summary.index:
             row = summary.loc[method]
-            out[method] = f"({row.md_heldout:.4f}, {100 * row.sr_heldout:.1f})"
+            test = json.loads((folder / "evaluation" / method / "test.json").read_text())
+            out[method] = (f"({row.md_heldout:.4f}, {100 * row.sr_heldout:.1f}), "
+                           f"{100 * test['success_rate']:.1f}")
     return out
+
+
+MAIN_METHODS = ("MD", "M", "SR-MD", "E")
 
 
 def compare(folders: list[Path]) -> str:
     """The Markdown tables for the given results folders."""
-    lines = ["| arm | optimizer study | best MD design ρ* | (MD, SR) train | (MD*, SR*) held-out "
-             "| MD*, SR* over seeds |", "|---|---|---|---|---|---|"]
-    main = ["| arm | MD design (MD*, SR*) | MD-E design (MD*, SR*) | E (MD*, SR*) |",
-            "|---|---|---|---|"]
+    lines = ["| arm | optimizer study (model) | best MD design ρ* | (MD, SR) train "
+             "| (MD*, SR*) held-out | MD*, SR* over seeds |", "|---|---|---|---|---|---|"]
+    main = ["| arm | " + " | ".join(f"{m} (MD*, SR*), test SR" for m in MAIN_METHODS) + " |",
+            "|---|" + "---|" * len(MAIN_METHODS)]
     for folder in folders:
         name = _robot_name(folder)
         s = _study_row(folder)
-        lines.append(f"| {name} | {s['study']} | {s['rho']} | {s['train']} | "
-                     f"{s['heldout_best']} | {s['heldout_seeds']} |")
+        lines.append(f"| {name} | {s['study']} ({_study_model(folder)}) | {s['rho']} | "
+                     f"{s['train']} | {s['heldout_best']} | {s['heldout_seeds']} |")
         m = _main_table(folder)
-        main.append(f"| {name} | {m.get('MD', '–')} | {m.get('MD-E', '–')} | {m.get('E', '–')} |")
+        main.append(f"| {name} | " + " | ".join(m.get(k, "–") for k in MAIN_METHODS) + " |")
     return "\n".join(lines + [""] + main) + "\n"
 
 

@@ -117,8 +117,11 @@ def test_tiny_study_is_deterministic_across_cores(tiny_runs: tuple[Path, Path]) 
     for target in ONE_CORE_TARGETS:
         da = json.loads((a / target.removeprefix("results/")).read_text())
         db = json.loads((b / target.removeprefix("results/")).read_text())
-        da.pop("seconds"), db.pop("seconds")
-        assert da == db, target
+        # What the invocation computed itself (new_evaluations, cache_hits) depends on whether
+        # the study's runs, which share the design cache, ran before it; the design does not.
+        for key in ("seconds", "new_evaluations", "cache_hits"):
+            da.pop(key, None), db.pop(key, None)
+        assert da["evaluations"] > 0 and da == db, target
 
 
 # ---- what a config edit reruns ------------------------------------------------------------------
