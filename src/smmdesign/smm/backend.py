@@ -7,6 +7,8 @@ hands it down; Generate and the Filter call its operations instead of testing a 
 - ik_margin: the closed form's 8 branches per q7 and their existence margins;
 - sweep: the closed form's adaptive q7 sweep (compiled depth first, or the breadth-first
   reference on the numpy closed form; both give the same samples);
+- linked_sweep: the sweep linked into curves (compiled: target by target in one kernel;
+  numpy: sweep, then the linking kernel; the same nodes);
 - filter: pose error, the Filter stages and μ of the samples.
 
 Curve linking and the continuation tracer are compiled for both (they have no numpy twin).
@@ -28,6 +30,7 @@ from smmdesign.smm.filter.stage import FilterVerdicts, filter_compiled, filter_r
 
 BACKENDS = ("numba", "numpy")
 SweepSamples = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+LinkedNodes = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 
 
 class Backend(Protocol):
@@ -46,6 +49,12 @@ class Backend(Protocol):
     def sweep(self, geom: ArmGeometry, flange: np.ndarray, step_deg: float, max_gap: float
               ) -> SweepSamples:
         """The adaptive q7 sweep of flange poses (M, 4, 4): (tid, q7, q, valid)."""
+        ...
+
+    def linked_sweep(self, geom: ArmGeometry, flange: np.ndarray, step_deg: float,
+                     max_gap: float) -> LinkedNodes:
+        """The sweep linked into curves: link_kernel's (q, target, branch, component,
+        arc weight) of the kept nodes."""
         ...
 
     def filter(self, robot: Robot, q: np.ndarray, target: np.ndarray, flange: np.ndarray,
@@ -77,6 +86,15 @@ class NumbaBackend:
         return sweep_kernel(np.ascontiguousarray(flange), grid, max_gap, min_width,
                             MAX_DEPTH + 8, geom.packed)
 
+    def linked_sweep(self, geom: ArmGeometry, flange: np.ndarray, step_deg: float,
+                     max_gap: float) -> LinkedNodes:
+        """Sweep and linking target by target in one kernel (sweep_link_kernel.py)."""
+        from smmdesign.smm.closed_form.sweep_link_kernel import sweep_link_kernel
+
+        grid, min_width = q7_grid(step_deg)
+        return sweep_link_kernel(np.ascontiguousarray(flange), grid, max_gap, min_width,
+                                 MAX_DEPTH + 8, geom.packed)
+
     def filter(self, robot: Robot, q: np.ndarray, target: np.ndarray, flange: np.ndarray,
                obstacles: list[Obstacle], mesh_decisions: bool = False) -> FilterVerdicts:
         """The compiled Filter kernel (filter/stage.py's filter_compiled)."""
@@ -98,6 +116,14 @@ class NumpyBackend:
               ) -> SweepSamples:
         """The breadth-first reference sweep on the numpy closed form."""
         return breadth_first_sweep(geom, flange, step_deg, max_gap, self.ik_margin)
+
+    def linked_sweep(self, geom: ArmGeometry, flange: np.ndarray, step_deg: float,
+                     max_gap: float) -> LinkedNodes:
+        """The reference sweep, then the linking kernel (it has no numpy twin)."""
+        from smmdesign.smm.closed_form.link_kernel import link_kernel
+
+        tid, _, q, valid = self.sweep(geom, flange, step_deg, max_gap)
+        return link_kernel(tid, q, valid, max_gap)
 
     def filter(self, robot: Robot, q: np.ndarray, target: np.ndarray, flange: np.ndarray,
                obstacles: list[Obstacle], mesh_decisions: bool = False) -> FilterVerdicts:

@@ -78,11 +78,8 @@ class ClosedFormGenerator:
     def generate(self, flange_in_base: np.ndarray, max_gap_rad: float,
                  backend: Backend) -> LinkedSamples:
         """Sweep (by `backend`) and link (compiled for both backends)."""
-        from smmdesign.smm.closed_form.link_kernel import link_kernel
-
-        tid, _, q, valid = backend.sweep(self.geometry, flange_in_base, self.step_deg,
-                                         max_gap_rad)
-        qk, target, node_branch, label, weight = link_kernel(tid, q, valid, max_gap_rad)
+        qk, target, node_branch, label, weight = backend.linked_sweep(
+            self.geometry, flange_in_base, self.step_deg, max_gap_rad)
         return LinkedSamples(q=qk, target=target, branch=node_branch.astype(np.int8),
                              component=label, arc_weight=weight)
 

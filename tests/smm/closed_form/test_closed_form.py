@@ -196,3 +196,23 @@ def test_compiled_sweep_gives_the_breadth_first_samples(robot_tool):
         assert len(fast[0]) == len(ref[0]) > 30 * 360 / step
         for a, b in zip(fast, ref, strict=True):
             assert np.array_equal(a, b)
+
+
+def test_sweep_linked_target_by_target_gives_the_linked_sweep(robot_tool):
+    """The one-kernel sweep and linking per target gives link_kernel's nodes of the whole
+    sweep bit for bit (a coarse grid with a fine gap grows its stores)."""
+    from smmdesign.smm.backend import select_backend
+    from smmdesign.smm.closed_form.link_kernel import link_kernel
+
+    rng = np.random.default_rng(8)
+    flange = robot_tool.link_poses(robot_tool.random_configurations(30, rng))[:, 7].copy()
+    flange[::5, 0, 3] += 0.8  # some unreachable targets
+    geom = ArmGeometry.from_robot(robot_tool)
+    compiled = select_backend("numba")
+    for step, gap in ((0.5, 0.02), (3.0, 0.02), (3.0, 0.1)):
+        tid, _, q, valid = compiled.sweep(geom, flange, step, gap)
+        ref = link_kernel(tid, q, valid, gap)
+        fast = compiled.linked_sweep(geom, flange, step, gap)
+        assert len(ref[0]) > 30 * 360 / step
+        for a, b in zip(fast, ref, strict=True):
+            assert a.dtype == b.dtype and np.array_equal(a, b)

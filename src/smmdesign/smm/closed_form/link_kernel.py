@@ -132,6 +132,108 @@ def _root(parent: np.ndarray, i: int) -> int:  # pragma: no cover - compiled
 
 
 @njit(cache=True, error_model="numpy")
+def link_outputs(q: np.ndarray, start: int, target: int, kept: np.ndarray, length: np.ndarray,
+                 t0: int, t1: int, max_gap: float, size: int, scratch: np.ndarray,
+                 labels: np.ndarray,
+                 o0: int, out_q: np.ndarray, out_t: np.ndarray, out_b: np.ndarray,
+                 out_c: np.ndarray, out_w: np.ndarray) -> None:  # pragma: no cover - compiled
+    """Pass 2 of link_kernel for one target (its samples from `start` in q, its kept nodes
+    kept[t0:t1] from thin_kernel): the outputs at o0 + offset (offset: the node's index in
+    kept[t0:t1] with each branch's walk order rotated back to q7 order), edges, end joins,
+    components. scratch (2, size) float and labels (4, size) int64: work space, size ≥ the
+    target's samples × 8."""
+    # By node offset in the target: summed lengths of the edges of which the node is the
+    # first (wa) and second (wb) node, chain number; by chain: union-find parent, label.
+    wa, wb = scratch[0], scratch[1]
+    chain, parent, label = labels[0], labels[1], labels[2]
+    ends = labels[3]  # local slot * size + node offset
+    n_chain = 0
+    n_end = 0
+    lo = t0
+    while lo < t1:  # one branch: kept[lo:hi]
+        b = (kept[lo] >> 2) & 7
+        hi = lo + 1
+        while hi < t1 and (kept[hi] >> 2) & 7 == b:
+            hi += 1
+        split = lo + 1  # kept[lo:hi] is in q7 order rotated: find where it wraps
+        while split < hi and kept[split] > kept[split - 1]:
+            split += 1
+        first_o = first_k = first_p = last_o = last_k = 0
+        closed = False
+        for p in range(lo, hi):
+            o = lo - t0 + (p - split if p >= split else p - split + hi - lo)
+            k = kept[p] >> 5
+            wa[o] = 0.0
+            wb[o] = 0.0
+            if kept[p] & 1:  # first of a chain
+                first_o, first_k, first_p = o, k, p
+                closed = kept[p] & 2 != 0
+                n_chain += 1
+            else:  # edge from the previous kept node
+                wa[last_o] += length[p]
+                wb[o] += length[p]
+            chain[o] = n_chain - 1
+            for m in range(7):
+                out_q[o0 + o, m] = q[k, b, m]
+            out_t[o0 + o], out_b[o0 + o] = target, b
+            last_o, last_k = o, k
+            if p + 1 == hi or kept[p + 1] & 1:  # last of its chain
+                if closed:  # edge back to the loop's start
+                    wa[last_o] += length[first_p]
+                    wb[first_o] += length[first_p]
+                else:  # open chain: its ends have degree < 2
+                    ends[n_end] = ((first_k - start) * 8 + b) * size + first_o
+                    n_end += 1
+                    if last_o != first_o:
+                        ends[n_end] = ((last_k - start) * 8 + b) * size + last_o
+                        n_end += 1
+        lo = hi
+    for c in range(n_chain):
+        parent[c] = c
+        label[c] = -1
+    # Ends joined to the nearest other end within max_gap, in (min, max) node order.
+    if n_end > 1:
+        e = np.sort(ends[:n_end])
+        nearest = nearest_end_kernel(q, start, e // size, max_gap)
+        key = np.empty(n_end, dtype=np.int64)
+        n_key = 0
+        for i in range(n_end):
+            if nearest[i] >= 0:
+                key[n_key] = min(i, nearest[i]) * n_end + max(i, nearest[i])
+                n_key += 1
+        key = np.sort(key[:n_key])
+        for p in range(n_key):
+            if p > 0 and key[p] == key[p - 1]:
+                continue
+            xu, ou = divmod(e[key[p] // n_end], size)
+            xw, ow = divmod(e[key[p] % n_end], size)
+            ku, bu, kw, bw = start + xu // 8, xu % 8, start + xw // 8, xw % 8
+            acc = 0.0
+            for j in range(7):
+                dlt = adiff(q[ku, bu, j], q[kw, bw, j])
+                acc += dlt * dlt
+            d = math.sqrt(acc)
+            wa[ou] += d
+            wb[ow] += d
+            ru, rw = _root(parent, chain[ou]), _root(parent, chain[ow])
+            if ru != rw:
+                parent[max(ru, rw)] = min(ru, rw)
+    # Components numbered in order of first appearance; arc weights.
+    n_comp = 0
+    c, lab = -1, -1
+    for o in range(t1 - t0):
+        if chain[o] != c:  # a chain's nodes are (mostly) consecutive here
+            c = chain[o]
+            r = _root(parent, c)
+            if label[r] < 0:
+                label[r] = n_comp
+                n_comp += 1
+            lab = label[r]
+        out_c[o0 + o] = lab
+        out_w[o0 + o] = 0.5 * (wa[o] + wb[o])
+
+
+@njit(cache=True, error_model="numpy")
 def link_kernel(tid: np.ndarray, q: np.ndarray, valid: np.ndarray, max_gap: float
                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray
                            ]:  # pragma: no cover - compiled
@@ -179,105 +281,16 @@ def link_kernel(tid: np.ndarray, q: np.ndarray, valid: np.ndarray, max_gap: floa
         t += 1
         start = stop
     tgt[t], tkept[t] = s, n_kept
-    # Pass 2, per target: outputs, edges, end joins, components. A node's output index is
-    # its index in kept with each branch's walk order rotated back to q7 order.
+    # Pass 2, per target: outputs, edges, end joins, components (link_outputs).
     out_q = np.empty((n_kept, 7))
     out_t = np.empty(n_kept, dtype=np.int64)
     out_b = np.empty(n_kept, dtype=np.int64)
     out_c = np.empty(n_kept, dtype=np.int64)
     out_w = np.empty(n_kept)
-    # By node offset in the target: summed lengths of the edges of which the node is the
-    # first (wa) and second (wb) node, chain number; by chain: union-find parent, label.
-    wa = np.empty(size)
-    wb = np.empty(size)
-    chain = np.empty(size, dtype=np.int64)
-    parent = np.empty(size, dtype=np.int64)
-    label = np.empty(size, dtype=np.int64)
-    ends = np.empty(size, dtype=np.int64)  # local slot * size + node offset
+    scratch = np.empty((2, size))
+    labels = np.empty((4, size), dtype=np.int64)
     for t in range(n_tgt):
         start, t0, t1 = tgt[t], tkept[t], tkept[t + 1]
-        n_chain = 0
-        n_end = 0
-        lo = t0
-        while lo < t1:  # one branch: kept[lo:hi]
-            b = (kept[lo] >> 2) & 7
-            hi = lo + 1
-            while hi < t1 and (kept[hi] >> 2) & 7 == b:
-                hi += 1
-            split = lo + 1  # kept[lo:hi] is in q7 order rotated: find where it wraps
-            while split < hi and kept[split] > kept[split - 1]:
-                split += 1
-            first_o = first_k = first_p = last_o = last_k = 0
-            closed = False
-            for p in range(lo, hi):
-                o = lo - t0 + (p - split if p >= split else p - split + hi - lo)
-                k = kept[p] >> 5
-                wa[o] = 0.0
-                wb[o] = 0.0
-                if kept[p] & 1:  # first of a chain
-                    first_o, first_k, first_p = o, k, p
-                    closed = kept[p] & 2 != 0
-                    n_chain += 1
-                else:  # edge from the previous kept node
-                    wa[last_o] += length[p]
-                    wb[o] += length[p]
-                chain[o] = n_chain - 1
-                for m in range(7):
-                    out_q[t0 + o, m] = q[k, b, m]
-                out_t[t0 + o], out_b[t0 + o] = tid[start], b
-                last_o, last_k = o, k
-                if p + 1 == hi or kept[p + 1] & 1:  # last of its chain
-                    if closed:  # edge back to the loop's start
-                        wa[last_o] += length[first_p]
-                        wb[first_o] += length[first_p]
-                    else:  # open chain: its ends have degree < 2
-                        ends[n_end] = ((first_k - start) * 8 + b) * size + first_o
-                        n_end += 1
-                        if last_o != first_o:
-                            ends[n_end] = ((last_k - start) * 8 + b) * size + last_o
-                            n_end += 1
-            lo = hi
-        for c in range(n_chain):
-            parent[c] = c
-            label[c] = -1
-        # Ends joined to the nearest other end within max_gap, in (min, max) node order.
-        if n_end > 1:
-            e = np.sort(ends[:n_end])
-            nearest = nearest_end_kernel(q, start, e // size, max_gap)
-            key = np.empty(n_end, dtype=np.int64)
-            n_key = 0
-            for i in range(n_end):
-                if nearest[i] >= 0:
-                    key[n_key] = min(i, nearest[i]) * n_end + max(i, nearest[i])
-                    n_key += 1
-            key = np.sort(key[:n_key])
-            for p in range(n_key):
-                if p > 0 and key[p] == key[p - 1]:
-                    continue
-                xu, ou = divmod(e[key[p] // n_end], size)
-                xw, ow = divmod(e[key[p] % n_end], size)
-                ku, bu, kw, bw = start + xu // 8, xu % 8, start + xw // 8, xw % 8
-                acc = 0.0
-                for j in range(7):
-                    dlt = adiff(q[ku, bu, j], q[kw, bw, j])
-                    acc += dlt * dlt
-                d = math.sqrt(acc)
-                wa[ou] += d
-                wb[ow] += d
-                ru, rw = _root(parent, chain[ou]), _root(parent, chain[ow])
-                if ru != rw:
-                    parent[max(ru, rw)] = min(ru, rw)
-        # Components numbered in order of first appearance; arc weights.
-        n_comp = 0
-        c, lab = -1, -1
-        for o in range(t1 - t0):
-            if chain[o] != c:  # a chain's nodes are (mostly) consecutive here
-                c = chain[o]
-                r = _root(parent, c)
-                if label[r] < 0:
-                    label[r] = n_comp
-                    n_comp += 1
-                lab = label[r]
-            out_c[t0 + o] = lab
-            out_w[t0 + o] = 0.5 * (wa[o] + wb[o])
+        link_outputs(q, start, tid[start], kept, length, t0, t1, max_gap, size, scratch,
+                     labels, t0, out_q, out_t, out_b, out_c, out_w)
     return out_q, out_t, out_b, out_c, out_w

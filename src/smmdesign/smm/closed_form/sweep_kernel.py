@@ -62,14 +62,119 @@ def _grow(q7: np.ndarray, q: np.ndarray, v: np.ndarray, need: int
 
 
 @njit(cache=True, error_model="numpy")
+def _sweep_target(fl: np.ndarray, grid: np.ndarray, max_gap: float, min_width: float,
+                  consts: np.ndarray, g_q: np.ndarray, g_m: np.ndarray, cand_x: np.ndarray,
+                  l_q7: np.ndarray, l_q: np.ndarray, l_v: np.ndarray, st_l: np.ndarray,
+                  st_r: np.ndarray, st_w: np.ndarray, st_d: np.ndarray
+                  ) -> tuple[int, np.ndarray, np.ndarray, np.ndarray]:  # pragma: no cover
+    """The sweep of one flange pose fl into the local store (l_q7, l_q, l_v), in creation
+    order (grown when full): returns (n, l_q7, l_q, l_v), n the number of samples. g_q, g_m,
+    cand_x: scratch of the grid's size; st_*: the bisection stack (max_levels + 2)."""
+    n0 = grid.shape[0]
+    max_levels = st_l.shape[0] - 2
+    step = grid[1] - grid[0]
+    row_q, row_m = np.empty((8, 7)), np.empty(8)
+    for k in range(n0):
+        _ik_row(fl, grid[k], g_q[k], g_m[k], consts, -1)
+    # Islands: branch pieces shorter than the grid step (sweep._island_q7).
+    n_cand = 0
+    for k in range(n0):
+        kp, kn = (k - 1) % n0, (k + 1) % n0
+        for b in range(8):
+            mg, prev, nxt = g_m[k, b], g_m[kp, b], g_m[kn, b]
+            curv = prev - 2 * mg + nxt
+            predicted = mg - (nxt - prev) ** 2 / (8 * curv)
+            if not (mg > 0 and math.isfinite(mg) and mg <= prev and mg <= nxt
+                    and (mg < 1e-2 or (curv > 0 and predicted <= 0))):
+                continue
+            lo, hi = grid[k] - step, grid[k] + step
+            c, d = hi - _RATIO * (hi - lo), lo + _RATIO * (hi - lo)
+            _ik_row(fl, c, row_q, row_m, consts, b)
+            fc = row_m[b]
+            _ik_row(fl, d, row_q, row_m, consts, b)
+            fd = row_m[b]
+            best_x, best_f = (c, fc) if fc < fd else (d, fd)
+            for _ in range(_GOLDEN_STEPS):
+                left = fc < fd  # minimum lies in [lo, d]
+                if left:
+                    hi = d
+                    new_c, new_d = hi - _RATIO * (hi - lo), c
+                    x_new = new_c
+                else:
+                    lo = c
+                    new_c, new_d = d, lo + _RATIO * (hi - lo)
+                    x_new = new_d
+                _ik_row(fl, x_new, row_q, row_m, consts, b)
+                fx = row_m[b]
+                if left:
+                    fc, fd = fx, fc
+                else:
+                    fc, fd = fd, fx
+                c, d = new_c, new_d
+                if fx < best_f:
+                    best_x, best_f = x_new, fx
+            if best_f <= 0.0:
+                cand_x[n_cand] = (best_x + math.pi) % _TWO_PI - math.pi
+                n_cand += 1
+    islands = np.unique(cand_x[:n_cand])
+    # Grid and islands merged in q7 order (grid first on ties), as the stable lexsort.
+    s = n0 + islands.shape[0]
+    if s > l_q7.shape[0]:
+        l_q7, l_q, l_v = _grow(l_q7, l_q, l_v, s)
+    gi, ii = 0, 0
+    for n in range(s):
+        if ii >= islands.shape[0] or (gi < n0 and grid[gi] <= islands[ii]):
+            l_q7[n] = grid[gi]
+            l_q[n] = g_q[gi]
+            for b in range(8):
+                l_v[n, b] = g_m[gi, b] <= 0.0
+            gi += 1
+        else:
+            l_q7[n] = islands[ii]
+            _ik_row(fl, islands[ii], l_q[n], row_m, consts, -1)
+            for b in range(8):
+                l_v[n, b] = row_m[b] <= 0.0
+            ii += 1
+    # Depth-first bisection of each interval (the last one wraps around).
+    n_loc = s
+    for i in range(s):
+        j = i + 1 if i + 1 < s else 0
+        width = (l_q7[j] - l_q7[i]) % _TWO_PI
+        if width == 0.0:
+            width = _TWO_PI
+        st_l[0], st_r[0], st_w[0], st_d[0] = i, j, width, 0
+        top = 1
+        while top > 0:
+            top -= 1
+            a, bb, w, dep = st_l[top], st_r[top], st_w[top], st_d[top]
+            if dep >= max_levels or not w > min_width:
+                continue
+            if not _split(l_q, l_v, a, bb, max_gap):
+                continue
+            w = w / 2
+            mid = l_q7[a] + w
+            if mid >= math.pi:
+                mid -= _TWO_PI
+            if n_loc + 1 > l_q7.shape[0]:
+                l_q7, l_q, l_v = _grow(l_q7, l_q, l_v, n_loc + 1)
+            l_q7[n_loc] = mid
+            _ik_row(fl, mid, l_q[n_loc], row_m, consts, -1)
+            for b in range(8):
+                l_v[n_loc, b] = row_m[b] <= 0.0
+            st_l[top], st_r[top], st_w[top], st_d[top] = n_loc, bb, w, dep + 1
+            st_l[top + 1], st_r[top + 1], st_w[top + 1], st_d[top + 1] = a, n_loc, w, dep + 1
+            top += 2
+            n_loc += 1
+    return n_loc, l_q7, l_q, l_v
+
+
+@njit(cache=True, error_model="numpy")
 def sweep_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width: float,
                  max_levels: int, consts: np.ndarray) -> tuple[np.ndarray, np.ndarray,
                                                                np.ndarray, np.ndarray
                                                                ]:  # pragma: no cover - compiled
     """(tid, q7, q (S, 8, 7), valid (S, 8)) of all targets, sorted by (tid, q7)."""
     m, n0 = flange.shape[0], grid.shape[0]
-    step = grid[1] - grid[0]
-    row_q, row_m = np.empty((8, 7)), np.empty(8)
     g_q, g_m = np.empty((n0, 8, 7)), np.empty((n0, 8))
     cand_x = np.empty(8 * n0)
     # Local (one target) sample store, in creation order.
@@ -84,98 +189,9 @@ def sweep_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width
     st_w = np.empty(max_levels + 2)
     st_d = np.empty(max_levels + 2, dtype=np.int64)
     for t in range(m):
-        fl = flange[t]
-        for k in range(n0):
-            _ik_row(fl, grid[k], g_q[k], g_m[k], consts, -1)
-        # Islands: branch pieces shorter than the grid step (sweep._island_q7).
-        n_cand = 0
-        for k in range(n0):
-            kp, kn = (k - 1) % n0, (k + 1) % n0
-            for b in range(8):
-                mg, prev, nxt = g_m[k, b], g_m[kp, b], g_m[kn, b]
-                curv = prev - 2 * mg + nxt
-                predicted = mg - (nxt - prev) ** 2 / (8 * curv)
-                if not (mg > 0 and math.isfinite(mg) and mg <= prev and mg <= nxt
-                        and (mg < 1e-2 or (curv > 0 and predicted <= 0))):
-                    continue
-                lo, hi = grid[k] - step, grid[k] + step
-                c, d = hi - _RATIO * (hi - lo), lo + _RATIO * (hi - lo)
-                _ik_row(fl, c, row_q, row_m, consts, b)
-                fc = row_m[b]
-                _ik_row(fl, d, row_q, row_m, consts, b)
-                fd = row_m[b]
-                best_x, best_f = (c, fc) if fc < fd else (d, fd)
-                for _ in range(_GOLDEN_STEPS):
-                    left = fc < fd  # minimum lies in [lo, d]
-                    if left:
-                        hi = d
-                        new_c, new_d = hi - _RATIO * (hi - lo), c
-                        x_new = new_c
-                    else:
-                        lo = c
-                        new_c, new_d = d, lo + _RATIO * (hi - lo)
-                        x_new = new_d
-                    _ik_row(fl, x_new, row_q, row_m, consts, b)
-                    fx = row_m[b]
-                    if left:
-                        fc, fd = fx, fc
-                    else:
-                        fc, fd = fd, fx
-                    c, d = new_c, new_d
-                    if fx < best_f:
-                        best_x, best_f = x_new, fx
-                if best_f <= 0.0:
-                    cand_x[n_cand] = (best_x + math.pi) % _TWO_PI - math.pi
-                    n_cand += 1
-        islands = np.unique(cand_x[:n_cand])
-        # Grid and islands merged in q7 order (grid first on ties), as the stable lexsort.
-        s = n0 + islands.shape[0]
-        if s > l_q7.shape[0]:
-            l_q7, l_q, l_v = _grow(l_q7, l_q, l_v, s)
-        gi, ii = 0, 0
-        for n in range(s):
-            if ii >= islands.shape[0] or (gi < n0 and grid[gi] <= islands[ii]):
-                l_q7[n] = grid[gi]
-                l_q[n] = g_q[gi]
-                for b in range(8):
-                    l_v[n, b] = g_m[gi, b] <= 0.0
-                gi += 1
-            else:
-                l_q7[n] = islands[ii]
-                _ik_row(fl, islands[ii], l_q[n], row_m, consts, -1)
-                for b in range(8):
-                    l_v[n, b] = row_m[b] <= 0.0
-                ii += 1
-        # Depth-first bisection of each interval (the last one wraps around).
-        n_loc = s
-        for i in range(s):
-            j = i + 1 if i + 1 < s else 0
-            width = (l_q7[j] - l_q7[i]) % _TWO_PI
-            if width == 0.0:
-                width = _TWO_PI
-            st_l[0], st_r[0], st_w[0], st_d[0] = i, j, width, 0
-            top = 1
-            while top > 0:
-                top -= 1
-                a, bb, w, dep = st_l[top], st_r[top], st_w[top], st_d[top]
-                if dep >= max_levels or not w > min_width:
-                    continue
-                if not _split(l_q, l_v, a, bb, max_gap):
-                    continue
-                w = w / 2
-                mid = l_q7[a] + w
-                if mid >= math.pi:
-                    mid -= _TWO_PI
-                if n_loc + 1 > l_q7.shape[0]:
-                    l_q7, l_q, l_v = _grow(l_q7, l_q, l_v, n_loc + 1)
-                l_q7[n_loc] = mid
-                _ik_row(fl, mid, l_q[n_loc], row_m, consts, -1)
-                for b in range(8):
-                    l_v[n_loc, b] = row_m[b] <= 0.0
-                st_l[top], st_r[top], st_w[top], st_d[top] = n_loc, bb, w, dep + 1
-                st_l[top + 1], st_r[top + 1], st_w[top + 1], st_d[top + 1] = a, n_loc, w, dep + 1
-                top += 2
-                n_loc += 1
+        n_loc, l_q7, l_q, l_v = _sweep_target(flange[t], grid, max_gap, min_width, consts,
+                                              g_q, g_m, cand_x, l_q7, l_q, l_v, st_l, st_r,
+                                              st_w, st_d)
         order = np.argsort(l_q7[:n_loc], kind="mergesort")
         if n_out + n_loc > o_q7.shape[0]:
             need = n_out + n_loc
