@@ -28,9 +28,10 @@ def _wrap_near(q: float, low: float) -> float:
 
 
 @njit(cache=True, error_model="numpy")
-def _ik_row(fl: np.ndarray, q7k: float, qrow: np.ndarray, mrow: np.ndarray,
+def _ik_row(fl: np.ndarray, q7k: float, qout: np.ndarray, qi: int, mout: np.ndarray, mi: int,
             consts: np.ndarray, only: int = -1) -> None:  # pragma: no cover - compiled
-    """The 8 closed-form branches at one q7: qrow (8, 7) and margins mrow (8,) of flange fl.
+    """The 8 closed-form branches at one q7: qout[qi] (8, 7) and margins mout[mi] (8,) of
+    flange fl (rows by index: a view per call would cost atomic reference counts).
 
     With only = b in 0..7, just branch b is computed (the other entries are left unset).
 
@@ -93,8 +94,8 @@ def _ik_row(fl: np.ndarray, q7k: float, qrow: np.ndarray, mrow: np.ndarray,
     if m4 > 0.0:  # wrist out of reach: no branch exists
         for b in range(8):
             for j in range(7):
-                qrow[b, j] = 0.0
-            mrow[b] = m4
+                qout[qi, b, j] = 0.0
+            mout[mi, b] = m4
         return
     ratio4 = min(1.0, max(-1.0, gam4 / r4n if m4 <= 0.0 else 0.0))
     phi4 = math.atan2(cq, bq)
@@ -135,16 +136,16 @@ def _ik_row(fl: np.ndarray, q7k: float, qrow: np.ndarray, mrow: np.ndarray,
         if not r6n > 1e-12:  # degenerate pointing problem: margin inf, no branch
             for b in range(base, base + 4):
                 for j in range(7):
-                    qrow[b, j] = 0.0
-                mrow[b] = math.inf
+                    qout[qi, b, j] = 0.0
+                mout[mi, b] = math.inf
             continue
         m6 = abs(gam6) / r6n - 1.0
         mm = max(m4, m6)
         if m6 > 0.0:  # wrist direction out of reach: these four branches do not exist
             for b in range(base, base + 4):
                 for j in range(7):
-                    qrow[b, j] = 0.0
-                mrow[b] = mm
+                    qout[qi, b, j] = 0.0
+                mout[mi, b] = mm
             continue
         ratio6 = min(1.0, max(-1.0, gam6 / r6n))
         delta6 = math.acos(ratio6)
@@ -213,18 +214,18 @@ def _ik_row(fl: np.ndarray, q7k: float, qrow: np.ndarray, mrow: np.ndarray,
             q3 = math.atan2(e21, -e20)
             qw5 = _wrap_near(q5, lo5)
             qw6 = _wrap_near(q6, lo6)
-            qrow[b0, 0] = _wrap_near(q1, lo1)
-            qrow[b0, 1] = _wrap_near(q2, lo2)
-            qrow[b0, 2] = _wrap_near(q3, lo3)
-            qrow[b0 + 1, 0] = _wrap_near(q1 + math.pi, lo1)
-            qrow[b0 + 1, 1] = _wrap_near(-q2, lo2)
-            qrow[b0 + 1, 2] = _wrap_near(q3 + math.pi, lo3)
+            qout[qi, b0, 0] = _wrap_near(q1, lo1)
+            qout[qi, b0, 1] = _wrap_near(q2, lo2)
+            qout[qi, b0, 2] = _wrap_near(q3, lo3)
+            qout[qi, b0 + 1, 0] = _wrap_near(q1 + math.pi, lo1)
+            qout[qi, b0 + 1, 1] = _wrap_near(-q2, lo2)
+            qout[qi, b0 + 1, 2] = _wrap_near(q3 + math.pi, lo3)
             for b in range(b0, b0 + 2):
-                qrow[b, 3] = qw4
-                qrow[b, 4] = qw5
-                qrow[b, 5] = qw6
-                qrow[b, 6] = qw7
-                mrow[b] = margin
+                qout[qi, b, 3] = qw4
+                qout[qi, b, 4] = qw5
+                qout[qi, b, 5] = qw6
+                qout[qi, b, 6] = qw7
+                mout[mi, b] = margin
 
 
 @njit(cache=True, error_model="numpy")
@@ -235,5 +236,5 @@ def ik_kernel(flange: np.ndarray, q7: np.ndarray, consts: np.ndarray
     q_out = np.empty((n, 8, 7))
     m_out = np.empty((n, 8))
     for k in range(n):
-        _ik_row(flange[k], q7[k], q_out[k], m_out[k], consts, -1)
+        _ik_row(flange[k], q7[k], q_out, k, m_out, k, consts, -1)
     return q_out, m_out

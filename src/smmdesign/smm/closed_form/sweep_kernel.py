@@ -73,9 +73,9 @@ def _sweep_target(fl: np.ndarray, grid: np.ndarray, max_gap: float, min_width: f
     n0 = grid.shape[0]
     max_levels = st_l.shape[0] - 2
     step = grid[1] - grid[0]
-    row_q, row_m = np.empty((8, 7)), np.empty(8)
+    row_q, row_m = np.empty((1, 8, 7)), np.empty((1, 8))
     for k in range(n0):
-        _ik_row(fl, grid[k], g_q[k], g_m[k], consts, -1)
+        _ik_row(fl, grid[k], g_q, k, g_m, k, consts, -1)
     # Islands: branch pieces shorter than the grid step (sweep._island_q7).
     n_cand = 0
     for k in range(n0):
@@ -89,10 +89,10 @@ def _sweep_target(fl: np.ndarray, grid: np.ndarray, max_gap: float, min_width: f
                 continue
             lo, hi = grid[k] - step, grid[k] + step
             c, d = hi - _RATIO * (hi - lo), lo + _RATIO * (hi - lo)
-            _ik_row(fl, c, row_q, row_m, consts, b)
-            fc = row_m[b]
-            _ik_row(fl, d, row_q, row_m, consts, b)
-            fd = row_m[b]
+            _ik_row(fl, c, row_q, 0, row_m, 0, consts, b)
+            fc = row_m[0, b]
+            _ik_row(fl, d, row_q, 0, row_m, 0, consts, b)
+            fd = row_m[0, b]
             best_x, best_f = (c, fc) if fc < fd else (d, fd)
             for _ in range(_GOLDEN_STEPS):
                 left = fc < fd  # minimum lies in [lo, d]
@@ -104,8 +104,8 @@ def _sweep_target(fl: np.ndarray, grid: np.ndarray, max_gap: float, min_width: f
                     lo = c
                     new_c, new_d = d, lo + _RATIO * (hi - lo)
                     x_new = new_d
-                _ik_row(fl, x_new, row_q, row_m, consts, b)
-                fx = row_m[b]
+                _ik_row(fl, x_new, row_q, 0, row_m, 0, consts, b)
+                fx = row_m[0, b]
                 if left:
                     fc, fd = fx, fc
                 else:
@@ -131,9 +131,9 @@ def _sweep_target(fl: np.ndarray, grid: np.ndarray, max_gap: float, min_width: f
             gi += 1
         else:
             l_q7[n] = islands[ii]
-            _ik_row(fl, islands[ii], l_q[n], row_m, consts, -1)
+            _ik_row(fl, islands[ii], l_q, n, row_m, 0, consts, -1)
             for b in range(8):
-                l_v[n, b] = row_m[b] <= 0.0
+                l_v[n, b] = row_m[0, b] <= 0.0
             ii += 1
     # Depth-first bisection of each interval (the last one wraps around).
     n_loc = s
@@ -158,9 +158,9 @@ def _sweep_target(fl: np.ndarray, grid: np.ndarray, max_gap: float, min_width: f
             if n_loc + 1 > l_q7.shape[0]:
                 l_q7, l_q, l_v = _grow(l_q7, l_q, l_v, n_loc + 1)
             l_q7[n_loc] = mid
-            _ik_row(fl, mid, l_q[n_loc], row_m, consts, -1)
+            _ik_row(fl, mid, l_q, n_loc, row_m, 0, consts, -1)
             for b in range(8):
-                l_v[n_loc, b] = row_m[b] <= 0.0
+                l_v[n_loc, b] = row_m[0, b] <= 0.0
             st_l[top], st_r[top], st_w[top], st_d[top] = n_loc, bb, w, dep + 1
             st_l[top + 1], st_r[top + 1], st_w[top + 1], st_d[top + 1] = a, n_loc, w, dep + 1
             top += 2
