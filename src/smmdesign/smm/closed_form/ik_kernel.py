@@ -228,6 +228,12 @@ def _ik_row(fl: np.ndarray, q7k: float, qout: np.ndarray, qi: int, mout: np.ndar
                 mout[mi, b] = margin
 
 
+# The same function inlined, for the sweep's two hottest call sites (grid and bisection): the
+# call's reference counts of its array arguments go; inlined at every site it would compile
+# much slower.
+_ik_row_inline = njit(inline="always", error_model="numpy")(_ik_row.py_func)
+
+
 @njit(cache=True, error_model="numpy")
 def ik_kernel(flange: np.ndarray, q7: np.ndarray, consts: np.ndarray
               ) -> tuple[np.ndarray, np.ndarray]:  # pragma: no cover - compiled

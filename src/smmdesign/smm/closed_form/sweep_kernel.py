@@ -14,7 +14,7 @@ import numpy as np
 from numba import njit
 
 from smmdesign.smm.angles import gap_at
-from smmdesign.smm.closed_form.ik_kernel import _ik_row
+from smmdesign.smm.closed_form.ik_kernel import _ik_row, _ik_row_inline
 
 _RATIO = (math.sqrt(5.0) - 1.0) / 2.0
 _GOLDEN_STEPS = 40  # as sweep._island_q7
@@ -62,20 +62,22 @@ def _grow(q7: np.ndarray, q: np.ndarray, v: np.ndarray, need: int
 
 
 @njit(cache=True, error_model="numpy")
-def _sweep_target(fl: np.ndarray, grid: np.ndarray, max_gap: float, min_width: float,
-                  consts: np.ndarray, g_q: np.ndarray, g_m: np.ndarray, cand_x: np.ndarray,
-                  l_q7: np.ndarray, l_q: np.ndarray, l_v: np.ndarray, st_l: np.ndarray,
-                  st_r: np.ndarray, st_w: np.ndarray, st_d: np.ndarray
-                  ) -> tuple[int, np.ndarray, np.ndarray, np.ndarray]:  # pragma: no cover
+def _sweep_into(fl: np.ndarray, grid: np.ndarray, max_gap: float, min_width: float,
+                consts: np.ndarray, g_q: np.ndarray, g_m: np.ndarray, cand_x: np.ndarray,
+                l_q7: np.ndarray, l_q: np.ndarray, l_v: np.ndarray, st_l: np.ndarray,
+                st_r: np.ndarray, st_w: np.ndarray, st_d: np.ndarray
+                ) -> int:  # pragma: no cover - compiled
     """The sweep of one flange pose fl into the local store (l_q7, l_q, l_v), in creation
-    order (grown when full): returns (n, l_q7, l_q, l_v), n the number of samples. g_q, g_m,
-    cand_x: scratch of the grid's size; st_*: the bisection stack (max_levels + 2)."""
+    order: the number of samples, or -1 where the store is too small (the store is never
+    replaced here: an array variable reassigned in a loop costs atomic reference counts in
+    it). g_q, g_m, cand_x: scratch of the grid's size; st_*: the bisection stack
+    (max_levels + 2)."""
     n0 = grid.shape[0]
     max_levels = st_l.shape[0] - 2
     step = grid[1] - grid[0]
     row_q, row_m = np.empty((1, 8, 7)), np.empty((1, 8))
     for k in range(n0):
-        _ik_row(fl, grid[k], g_q, k, g_m, k, consts, -1)
+        _ik_row_inline(fl, grid[k], g_q, k, g_m, k, consts, -1)
     # Islands: branch pieces shorter than the grid step (sweep._island_q7).
     n_cand = 0
     for k in range(n0):
@@ -120,12 +122,14 @@ def _sweep_target(fl: np.ndarray, grid: np.ndarray, max_gap: float, min_width: f
     # Grid and islands merged in q7 order (grid first on ties), as the stable lexsort.
     s = n0 + islands.shape[0]
     if s > l_q7.shape[0]:
-        l_q7, l_q, l_v = _grow(l_q7, l_q, l_v, s)
+        return -1
     gi, ii = 0, 0
     for n in range(s):
         if ii >= islands.shape[0] or (gi < n0 and grid[gi] <= islands[ii]):
             l_q7[n] = grid[gi]
-            l_q[n] = g_q[gi]
+            for b in range(8):
+                for j in range(7):
+                    l_q[n, b, j] = g_q[gi, b, j]
             for b in range(8):
                 l_v[n, b] = g_m[gi, b] <= 0.0
             gi += 1
@@ -156,16 +160,33 @@ def _sweep_target(fl: np.ndarray, grid: np.ndarray, max_gap: float, min_width: f
             if mid >= math.pi:
                 mid -= _TWO_PI
             if n_loc + 1 > l_q7.shape[0]:
-                l_q7, l_q, l_v = _grow(l_q7, l_q, l_v, n_loc + 1)
+                return -1
             l_q7[n_loc] = mid
-            _ik_row(fl, mid, l_q, n_loc, row_m, 0, consts, -1)
+            _ik_row_inline(fl, mid, l_q, n_loc, row_m, 0, consts, -1)
             for b in range(8):
                 l_v[n_loc, b] = row_m[0, b] <= 0.0
             st_l[top], st_r[top], st_w[top], st_d[top] = n_loc, bb, w, dep + 1
             st_l[top + 1], st_r[top + 1], st_w[top + 1], st_d[top + 1] = a, n_loc, w, dep + 1
             top += 2
             n_loc += 1
-    return n_loc, l_q7, l_q, l_v
+    return n_loc
+
+
+@njit(cache=True, error_model="numpy")
+def _sweep_target(fl: np.ndarray, grid: np.ndarray, max_gap: float, min_width: float,
+                  consts: np.ndarray, g_q: np.ndarray, g_m: np.ndarray, cand_x: np.ndarray,
+                  l_q7: np.ndarray, l_q: np.ndarray, l_v: np.ndarray, st_l: np.ndarray,
+                  st_r: np.ndarray, st_w: np.ndarray, st_d: np.ndarray
+                  ) -> tuple[int, np.ndarray, np.ndarray, np.ndarray]:  # pragma: no cover
+    """_sweep_into with the store (l_q7, l_q, l_v) doubled until the target's samples fit
+    (the target swept again, the same samples): (n, l_q7, l_q, l_v)."""
+    while True:
+        n = _sweep_into(fl, grid, max_gap, min_width, consts, g_q, g_m, cand_x, l_q7, l_q, l_v,
+                        st_l, st_r, st_w, st_d)
+        if n >= 0:
+            return n, l_q7, l_q, l_v
+        cap = 2 * l_q7.shape[0]
+        l_q7, l_q, l_v = np.empty(cap), np.empty((cap, 8, 7)), np.empty((cap, 8), np.bool_)
 
 
 @njit(cache=True, error_model="numpy")
