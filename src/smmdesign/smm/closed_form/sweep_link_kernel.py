@@ -67,9 +67,12 @@ def sweep_link_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_
             linked, kept, length = (np.empty(size, np.bool_), np.empty(size, np.int64),
                                     np.empty(size))
             scratch, labels = np.empty((2, size)), np.empty((4, size), np.int64)
-        for n in range(n_loc):
-            s_q[n] = l_q[order[n]]
-            s_v[n] = l_v[order[n]]
+        for n in range(n_loc):  # by element: a row view costs atomic reference counts
+            src = order[n]
+            for b in range(8):
+                s_v[n, b] = l_v[src, b]
+                for j in range(7):
+                    s_q[n, b, j] = l_q[src, b, j]
         # link_kernel's two passes on this target alone (its samples 0..n_loc-1).
         n_kept = 0
         edge_kernel(s_q, s_v, 0, n_loc, max_gap, linked)
