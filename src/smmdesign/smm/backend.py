@@ -92,8 +92,15 @@ class NumbaBackend:
         from smmdesign.smm.closed_form.sweep_link_kernel import sweep_link_kernel
 
         grid, min_width = q7_grid(step_deg)
-        return sweep_link_kernel(np.ascontiguousarray(flange), grid, max_gap, min_width,
-                                 MAX_DEPTH + 8, geom.packed)
+        # Room for 4 nodes per grid value (typical: 3-4 of a reachable target; the kernel grows
+        # them when short), from numpy (huge pages); the pages never written stay virtual.
+        cap = max(4 * grid.size * len(flange), 1)
+        out = (np.empty((cap, 7)), np.empty(cap, np.int64), np.empty(cap, np.int64),
+               np.empty(cap, np.int64), np.empty(cap))
+        q, target, branch, label, weight, n = sweep_link_kernel(
+            np.ascontiguousarray(flange), grid, max_gap, min_width, MAX_DEPTH + 8, geom.packed,
+            *out)
+        return q[:n], target[:n], branch[:n], label[:n], weight[:n]
 
     def filter(self, robot: Robot, q: np.ndarray, target: np.ndarray, flange: np.ndarray,
                obstacles: list[Obstacle], mesh_decisions: bool = False) -> FilterVerdicts:

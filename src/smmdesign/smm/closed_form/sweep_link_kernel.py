@@ -30,11 +30,15 @@ def _grow_out(out_q: np.ndarray, out_t: np.ndarray, out_b: np.ndarray, out_c: np
 
 @njit(cache=True, error_model="numpy")
 def sweep_link_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_width: float,
-                      max_levels: int, consts: np.ndarray
-                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
-                                 np.ndarray]:  # pragma: no cover - compiled
+                      max_levels: int, consts: np.ndarray, out_q: np.ndarray, out_t: np.ndarray,
+                      out_b: np.ndarray, out_c: np.ndarray, out_w: np.ndarray
+                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                 int]:  # pragma: no cover - compiled
     """link_kernel(*sweep_kernel(...)) with the q7 column dropped: for the kept nodes ordered
-    by (target, branch, q7), q (K, 7), target, branch, component and arc weight."""
+    by (target, branch, q7), q (K, 7), target, branch, component and arc weight, in the
+    caller's arrays out_* (any length: numpy's allocation comes in huge pages where the system
+    allows, numba's in 4 kB pages, a page fault each) or, where they are too short, in larger
+    ones; returns the arrays and K."""
     m, n0 = flange.shape[0], grid.shape[0]
     g_q, g_m = np.empty((n0, 8, 7)), np.empty((n0, 8))
     cand_x = np.empty(8 * n0)
@@ -50,11 +54,7 @@ def sweep_link_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_
     length = np.empty(4 * n0 * 8)
     scratch = np.empty((2, 4 * n0 * 8))
     labels = np.empty((4, 4 * n0 * 8), dtype=np.int64)
-    # Outputs: room for 4 nodes per grid value (typical: 3-4 of the reachable targets), grown
-    # from the mean of the targets so far when short; the pages never written stay virtual.
-    cap = max(4 * n0 * m, 1)
-    out_q, out_t, out_b = np.empty((cap, 7)), np.empty(cap, np.int64), np.empty(cap, np.int64)
-    out_c, out_w = np.empty(cap, np.int64), np.empty(cap)
+    # Outputs grown from the mean of the targets so far when short.
     n_out = 0
     for t in range(m):
         n_loc, l_q7, l_q, l_v = _sweep_target(flange[t], grid, max_gap, min_width, consts,
@@ -86,4 +86,4 @@ def sweep_link_kernel(flange: np.ndarray, grid: np.ndarray, max_gap: float, min_
         link_outputs(s_q, 0, t, kept, length, 0, n_kept, max_gap, n_loc * 8, scratch, labels,
                      n_out, out_q, out_t, out_b, out_c, out_w)
         n_out += n_kept
-    return out_q[:n_out], out_t[:n_out], out_b[:n_out], out_c[:n_out], out_w[:n_out]
+    return out_q, out_t, out_b, out_c, out_w, n_out
