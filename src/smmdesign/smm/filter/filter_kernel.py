@@ -195,7 +195,9 @@ def filter_kernel(q: np.ndarray, target: np.ndarray, flange_targets: np.ndarray,
                   cap_a: np.ndarray, cap_b: np.ndarray, cap_r: np.ndarray, pair_i: np.ndarray,
                   pair_j: np.ndarray, moving: np.ndarray, hs_normal: np.ndarray,
                   hs_offset: np.ndarray, cap_part: np.ndarray, part_slack: np.ndarray,
-                  hull: np.ndarray, hull_n: np.ndarray, hull_r: np.ndarray
+                  hull: np.ndarray, hull_n: np.ndarray, hull_r: np.ndarray,
+                  out: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                             np.ndarray] | None = None
                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
                              np.ndarray]:  # pragma: no cover
     """Per sample: flange pose error, within limits, self clearance, half-space clearance, μ.
@@ -206,31 +208,18 @@ def filter_kernel(q: np.ndarray, target: np.ndarray, flange_targets: np.ndarray,
     The half-space clearance is per part (cap_part (C,): link, or a tool capsule's own part):
     a part with part_slack > 0 touching by less than it is decided on its hull vertices
     (hull (P, V, 3), hull_n (P,), hull_r (P,); part_slack all 0: the capsules alone).
+    out: the five (n,) arrays to write (self_cl and hs_cl filled with NaN), else new ones:
+    numpy's allocation comes in huge pages where the system allows, numba's in 4 kB pages, a
+    page fault each.
     """
-    n = q.shape[0]
-    err, within, mu = np.empty(n), np.empty(n, dtype=np.bool_), np.empty(n)
-    self_cl, hs_cl = np.full(n, np.nan), np.full(n, np.nan)
-    filter_into(q, target, flange_targets, fixed, tool, limits, cap_link, cap_a, cap_b, cap_r,
-                pair_i, pair_j, moving, hs_normal, hs_offset, cap_part, part_slack, hull, hull_n,
-                hull_r, err, within, self_cl, hs_cl, mu)
-    return err, within, self_cl, hs_cl, mu
-
-
-@njit(cache=True, error_model="numpy")
-def filter_into(q: np.ndarray, target: np.ndarray, flange_targets: np.ndarray,
-                fixed: np.ndarray, tool: np.ndarray, limits: np.ndarray, cap_link: np.ndarray,
-                cap_a: np.ndarray, cap_b: np.ndarray, cap_r: np.ndarray, pair_i: np.ndarray,
-                pair_j: np.ndarray, moving: np.ndarray, hs_normal: np.ndarray,
-                hs_offset: np.ndarray, cap_part: np.ndarray, part_slack: np.ndarray,
-                hull: np.ndarray, hull_n: np.ndarray, hull_r: np.ndarray, err: np.ndarray,
-                within: np.ndarray, self_cl: np.ndarray, hs_cl: np.ndarray,
-                mu: np.ndarray) -> None:  # pragma: no cover
-    """filter_kernel into the caller's arrays err, within, mu (any values) and self_cl, hs_cl
-    (NaN), each (n,): arrays numpy allocates come in huge pages where the system allows,
-    numba's in 4 kB pages, a page fault each."""
     n = q.shape[0]
     n_cap = cap_link.shape[0]
     n_pair = pair_i.shape[0]
+    if out is None:
+        err, within, mu = np.empty(n), np.empty(n, dtype=np.bool_), np.empty(n)
+        self_cl, hs_cl = np.full(n, np.nan), np.full(n, np.nan)
+    else:
+        err, within, self_cl, hs_cl, mu = out
     # Capsule bounding spheres about the midpoints, and per pair the sum of their radii.
     mid = 0.5 * (cap_a + cap_b)
     bound = np.empty(n_cap)
@@ -345,3 +334,4 @@ def filter_into(q: np.ndarray, target: np.ndarray, flange_targets: np.ndarray,
             if best[b] > 0.0:
                 hs_cl[kk] = hbest[b]
             mu[kk] = mub[b]
+    return err, within, self_cl, hs_cl, mu

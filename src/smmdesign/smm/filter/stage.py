@@ -52,7 +52,7 @@ def filter_compiled(robot: Robot, q: np.ndarray, target: np.ndarray, flange: np.
     the meshes, and mesh_decision.py the self-collision and other obstacles' rejections."""
     from smmdesign.environment import HalfSpace
     from smmdesign.environment.mesh_obstacle import MeshObstacle
-    from smmdesign.smm.filter.filter_kernel import filter_into
+    from smmdesign.smm.filter.filter_kernel import filter_kernel
     from smmdesign.smm.filter.mesh_decision import obstacle_touch, self_touch
     from smmdesign.smm.filter.mesh_obstacle_stage import mesh_obstacle_free
     from smmdesign.smm.mesh_verdict import parts_of
@@ -68,11 +68,12 @@ def filter_compiled(robot: Robot, q: np.ndarray, target: np.ndarray, flange: np.
     parts = parts_of(robot) if mesh_decisions else None
     hs_n = np.array([h.normal for h in halfspaces]).reshape(-1, 3)
     hs_d = np.array([h.offset for h in halfspaces], dtype=float)
-    err, within, mu = np.empty(k), np.empty(k, dtype=bool), np.empty(k)  # numpy's allocation:
-    self_cl, hs_cl = np.full(k, np.nan), np.full(k, np.nan)  # huge pages (filter_into)
-    filter_into(q, target, flange, robot.parent_to_joint, robot.tool_offset, robot.joint_limits,
-                caps.link, caps.a, caps.b, caps.radius, pi, pj, np.isin(caps.link, MOVING_LINKS),
-                hs_n, hs_d, *kernel_parts(caps.link.size, parts), err, within, self_cl, hs_cl, mu)
+    out = (np.empty(k), np.empty(k, dtype=bool), np.full(k, np.nan), np.full(k, np.nan),
+           np.empty(k))  # numpy's allocation: huge pages (filter_kernel's `out`)
+    err, within, self_cl, hs_cl, mu = filter_kernel(
+        q, target, flange, robot.parent_to_joint, robot.tool_offset, robot.joint_limits,
+        caps.link, caps.a, caps.b, caps.radius, pi, pj,
+        np.isin(caps.link, MOVING_LINKS), hs_n, hs_d, *kernel_parts(caps.link.size, parts), out)
     self_free[within] = self_cl[within] > 0.0
     obst_free[self_free] = hs_cl[self_free] > 0.0 if halfspaces else True
     rescued = np.zeros(k, dtype=bool)
