@@ -92,9 +92,10 @@ class NumbaBackend:
         from smmdesign.smm.closed_form.sweep_link_kernel import sweep_link_kernel
 
         grid, min_width = q7_grid(step_deg)
-        # Room for 4 nodes per grid value (typical: 3-4 of a reachable target; the kernel grows
-        # them when short), from numpy (huge pages); the pages never written stay virtual.
-        cap = max(4 * grid.size * len(flange), 1)
+        # Room for 6 nodes per grid value (the paper's task and the test set: 3-4 per target;
+        # the kernel grows them when short), from numpy (huge pages); the pages never written
+        # stay virtual.
+        cap = max(6 * grid.size * len(flange), 1)
         out = (np.empty((cap, 7)), np.empty(cap, np.int64), np.empty(cap, np.int64),
                np.empty(cap, np.int64), np.empty(cap))
         q, target, branch, label, weight, n = sweep_link_kernel(
