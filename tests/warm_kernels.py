@@ -59,13 +59,18 @@ def warm(part: str) -> None:
         return
     from smmdesign.smm.backend import select_backend
     from smmdesign.smm.closed_form.ik import ArmGeometry
+    from smmdesign.smm.closed_form.link_kernel import link_kernel
 
     xarm = RobotSettings(tool_offset=(0.0, 0.0, 0.0), tools=ROBOTS["xarm7"].default_tools())
     model = StudyModel(xarm, smm=settings, metric=MetricSettings(arm_arm=True))
     model.evaluate(rho, tasks)
     robot = model.robot_model
     flange = robot.link_poses(robot.random_configurations(4, np.random.default_rng(0)))[:, 7]
-    select_backend("numba").ik_margin(ArmGeometry.from_robot(robot), flange, np.zeros(4))
+    compiled, geometry = select_backend("numba"), ArmGeometry.from_robot(robot)
+    compiled.ik_margin(geometry, flange, np.zeros(4))
+    # The sweep and the linking alone, which the tests compare the evaluation's kernel with.
+    tid, _, q, valid = compiled.sweep(geometry, flange, 3.0, 0.1)
+    link_kernel(tid, q, valid, 0.1)
 
 
 if __name__ == "__main__":
