@@ -280,7 +280,8 @@ class StudyModel:
             rotation = np.where(success[:, None], 0, -1).repeat(2, axis=1)
         elif arm_arm:  # each arm may take its own rotation
             rp = pair_over_rotations((robots[0], robots[1]), bases, (smms[0], smms[1]),
-                                     (ks[0], ks[1]), [c.md for c in crit], [c.m for c in crit])
+                                     (ks[0], ks[1]), [c.md for c in crit], [c.m for c in crit],
+                                     mesh_band=settings.arm_arm_mesh_band)
             pc, rotation = rp.compatibility, rp.best_rotation
             success, fraction, pair_md, pair_m, best = (
                 pc.pair_feasible, pc.compatible_fraction, pc.md_pair, pc.m_pair, pc.best_q)

@@ -112,7 +112,8 @@ class RotationPairing:
 
 def pair_over_rotations(robots: tuple[Robot, Robot], bases_in_world: np.ndarray,
                         smms: tuple[SMM, SMM], ks: tuple[int, int],
-                        md: Sequence[np.ndarray], m: Sequence[np.ndarray]) -> RotationPairing:
+                        md: Sequence[np.ndarray], m: Sequence[np.ndarray],
+                        mesh_band: float = 0.0) -> RotationPairing:
     """Arm–arm compatibility when each arm's targets have ks[arm] rotations.
 
     Args:
@@ -122,6 +123,7 @@ def pair_over_rotations(robots: tuple[Robot, Robot], bases_in_world: np.ndarray,
         ks: The rotations of each arm's role.
         md: Per-arm MD of every rotated target: (k0·N,) and (k1·N,).
         m: Per-arm M of every rotated target, likewise.
+        mesh_band: As pair_compatibility's (`smm.arm_arm_mesh_band`), for every rotation pair.
 
     Returns:
         The results per target pair, every rotation pair (j0, j1) checked by pair_compatibility.
@@ -144,7 +146,8 @@ def pair_over_rotations(robots: tuple[Robot, Robot], bases_in_world: np.ndarray,
             rows = (j0 * n + np.arange(n), j1 * n + np.arange(n))
             pc = pair_compatibility(robots, bases_in_world, (s0, s1),
                                     np.stack([md[0][rows[0]], md[1][rows[1]]], axis=1),
-                                    np.stack([m[0][rows[0]], m[1][rows[1]]], axis=1))
+                                    np.stack([m[0][rows[0]], m[1][rows[1]]], axis=1),
+                                    mesh_band=mesh_band)
             feasible |= pc.pair_feasible
             compat += pc.compatible_fraction * weights[0][j0] * weights[1][j1]
             better_m = (pc.pair_feasible & (best_rot[:, 0] < 0)) | (pc.m_pair > m_pair)

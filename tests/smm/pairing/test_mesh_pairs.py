@@ -76,3 +76,16 @@ def test_hull_proofs_change_no_verdict(expert_pair, monkeypatch: pytest.MonkeyPa
     np.testing.assert_allclose(fast.compatible_fraction, slow.compatible_fraction, rtol=1e-12)
     np.testing.assert_allclose(fast.pair_md, slow.pair_md, rtol=1e-12)
     np.testing.assert_array_equal(fast.pair_m, slow.pair_m)
+
+
+def test_free_rotation_keeps_the_mesh_decisions(expert_pair) -> None:
+    """A cutter free to turn about its axis (k = 2 for C, rotation 0 among them) keeps what the
+    mesh band finds at k = 1: pair 3 still fits, with at least its compatible pairs."""
+    rho, tasks = expert_pair
+    cfg = load_config(["config/config.yaml", "config/panda.yaml"])
+    cfg["metric"]["free_rotation"] = {"C": {"samples": 2}}
+    model = StudyModel.from_config({k: cfg.get(k) for k in MODEL_SECTIONS})
+    one = _model(0.02).evaluate(rho, tasks)
+    two = model.evaluate(rho, tasks)
+    assert one.pair_feasible[0] and two.pair_feasible[0]
+    assert two.pair_m[0] >= one.pair_m[0]
