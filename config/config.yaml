@@ -105,7 +105,7 @@ optimizer:
 robustness:                       # build tolerances of the mount (smmdesign.design.perturbation)
   position_m: 0.005               # largest base position error along each base axis [m]
   angle_deg: 1.0                  # largest base rotation error [deg]
-  samples: 4                      # builds per design for the reported spread (0 = off)
+  samples: 3                      # builds per design for the reported spread (0 = off)
   objective_samples: 4            # builds MD-R / M-R average over
   seed: 0                         # the same builds for every design
 
@@ -117,9 +117,10 @@ study:                            # the optimizer study: one PSO run per (metric
   budgets:                        # particles x iterations; the first is the paper's
     - {n_particles: 30, iterations: 10}
     - {n_particles: 30, iterations: 15}
-    - {n_particles: 30, iterations: 25}
-  seeds: [0, 1, 2]                # swarm seeds (3 keep the default run within 20 minutes in
-  #                               #   the full model; 5 for a tighter spread)
+    - {n_particles: 30, iterations: 20}
+  seeds: [0, 1, 2]                # swarm seeds (3 seeds and 20 iterations at most keep the
+  #                               #   default run within 20 minutes in the full model; 5 seeds
+  #                               #   for a tighter spread)
 
 landscape:                        # grid sweep of a sub-grid of design.space, in shards
   step: {}                        # sub-grid step per field, multiples of the grid; {} = the
