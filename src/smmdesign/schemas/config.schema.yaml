@@ -947,7 +947,9 @@ properties:
             n_particles: {type: integer, minimum: 1, description: Swarm size.}
             iterations: {type: integer, minimum: 1, description: PSO iterations.}
       seeds:
-        description: Swarm seeds, one run per seed (>= 5 for a spread worth reporting).
+        description: >
+          Swarm seeds, one run per seed (5 or more for a tight spread; config/config.yaml runs
+          3 to keep the default run within 20 minutes in the full model).
         type: array
         items: {type: integer, minimum: 0}
         minItems: 1
