@@ -14,10 +14,9 @@ Run: python tools/compare_arms.py results results/panda results/iiwa > docs/arms
 
 from __future__ import annotations
 
+import json
 import sys
 from pathlib import Path
-
-import json
 
 import h5py
 import pandas as pd
