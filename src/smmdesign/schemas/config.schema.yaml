@@ -887,7 +887,7 @@ properties:
         description: Builds sampled per design for the reported spread (0 = not studied).
         type: integer
         minimum: 0
-        default: 4
+        default: 3
       objective_samples:
         description: Builds the robust optimizer metrics (MD-R, M-R) average over (>= 1).
         type: integer
@@ -938,7 +938,7 @@ properties:
         default:
           - {n_particles: 30, iterations: 10}
           - {n_particles: 30, iterations: 15}
-          - {n_particles: 30, iterations: 25}
+          - {n_particles: 30, iterations: 20}
         items:
           type: object
           additionalProperties: false
@@ -948,13 +948,13 @@ properties:
             iterations: {type: integer, minimum: 1, description: PSO iterations.}
       seeds:
         description: >
-          Swarm seeds, one run per seed (5 or more for a tight spread; config/config.yaml runs
-          3 to keep the default run within 20 minutes in the full model).
+          Swarm seeds, one run per seed (3 keep the default run within 20 minutes in the full
+          model; 5 or more for a tighter spread).
         type: array
         items: {type: integer, minimum: 0}
         minItems: 1
         uniqueItems: true
-        default: [0, 1, 2, 3, 4]
+        default: [0, 1, 2]
   landscape:
     description: >
       A grid sweep of the design space on the training set (every metric, the success rate and
