@@ -21,6 +21,8 @@ import math
 import numpy as np
 from numba import njit
 
+from smmdesign.environment.segment_distance_kernel import segment_distance_scalar
+
 LEAF_SIZE = 4  # triangles per BVH leaf at most
 _RAY = (0.8164965809277261, 0.4714045207910317, 0.3333333333333333)  # unit, off every axis
 _STACK = 128  # BVH depth bound: a median split of 2**60 triangles would need 60
@@ -162,34 +164,6 @@ def _crosses(ox: float, oy: float, oz: float, dx: float, dy: float, dz: float, t
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _segment_edge(ax: float, ay: float, az: float, ux: float, uy: float, uz: float,
-                  tri: np.ndarray, t: int, e: int) -> float:  # pragma: no cover
-    """Distance between segment a + s u (s in [0, 1]) and edge e of triangle t (closest points
-    of the two lines, clamped to the segments, each parameter re-solved after clamping)."""
-    f = (e + 1) % 3
-    px, py, pz = tri[t, e, 0], tri[t, e, 1], tri[t, e, 2]
-    vx, vy, vz = tri[t, f, 0] - px, tri[t, f, 1] - py, tri[t, f, 2] - pz
-    wx, wy, wz = ax - px, ay - py, az - pz
-    uu = ux * ux + uy * uy + uz * uz
-    vv = vx * vx + vy * vy + vz * vz
-    uv = ux * vx + uy * vy + uz * vz
-    uw = ux * wx + uy * wy + uz * wz
-    vw = vx * wx + vy * wy + vz * wz
-    den = uu * vv - uv * uv
-    s = 0.0
-    if den > 1e-14 * max(uu * vv, 1e-300):
-        s = min(1.0, max(0.0, (uv * vw - vv * uw) / den))
-    r = (uv * s + vw) / vv if vv > 0.0 else 0.0
-    if r < 0.0 or r > 1.0:  # clamp the edge parameter, then re-solve the segment's
-        r = min(1.0, max(0.0, r))
-        s = min(1.0, max(0.0, (r * uv - uw) / uu)) if uu > 0.0 else 0.0
-    dx = wx + s * ux - r * vx
-    dy = wy + s * uy - r * vy
-    dz = wz + s * uz - r * vz
-    return math.sqrt(dx * dx + dy * dy + dz * dz)
-
-
-@njit(cache=True, inline="always", error_model="numpy")
 def segment_triangle_distance(ax: float, ay: float, az: float, bx: float, by: float, bz: float,
                               tri: np.ndarray, t: int) -> float:  # pragma: no cover
     """Exact distance between segment a-b and triangle t of tri (T, 3, 3)."""
@@ -197,7 +171,10 @@ def segment_triangle_distance(ax: float, ay: float, az: float, bx: float, by: fl
         return 0.0
     best = min(_point_triangle(ax, ay, az, tri, t), _point_triangle(bx, by, bz, tri, t))
     for e in range(3):
-        best = min(best, _segment_edge(ax, ay, az, bx - ax, by - ay, bz - az, tri, t, e))
+        f = (e + 1) % 3
+        best = min(best, segment_distance_scalar(ax, ay, az, bx, by, bz, tri[t, e, 0],
+                                                 tri[t, e, 1], tri[t, e, 2], tri[t, f, 0],
+                                                 tri[t, f, 1], tri[t, f, 2]))
     return best
 
 

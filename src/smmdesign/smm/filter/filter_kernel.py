@@ -17,9 +17,9 @@ import math
 import numpy as np
 from numba import njit
 
+from smmdesign.environment.segment_distance_kernel import segment_distance_scalar
 from smmdesign.smm.filter.lanes import _HULL_PREFIX, _LANES, _ROW, _TIP
 from smmdesign.smm.filter.manipulability_kernel import _manipulability
-from smmdesign.smm.segment_distance_kernel import segment_distance_scalar
 
 
 @njit(cache=True, inline="always", error_model="numpy")

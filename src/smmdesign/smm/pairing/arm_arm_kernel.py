@@ -22,7 +22,7 @@ import math
 import numpy as np
 from numba import njit
 
-from smmdesign.smm.segment_distance_kernel import segment_distance_scalar
+from smmdesign.environment.segment_distance_kernel import segment_distance_scalar
 
 _SLACK = 1e-12  # [m] added to internal nodes' deviation bounds: rounding of the bounds
 _SPLIT_JUMP = 4.0  # a node splits at a move of consecutive samples this many times their rms

@@ -1,7 +1,9 @@
 """The distance between two segments as one scalar function for the compiled kernels.
 
-The same steps as `smm.segment_distance.segment_distance` (the numpy reference); the Filter and the
-arm–arm kernels inline it, so the same IEEE operations give the same verdicts everywhere.
+The same steps as `smm.segment_distance.segment_distance` (the numpy reference); the Filter, the
+arm–arm kernels and the mesh obstacles' segment–edge distances inline it, so the same IEEE
+operations give the same verdicts everywhere. It sits in the environment layer, the lowest one
+that needs it.
 """
 
 from __future__ import annotations
