@@ -229,7 +229,7 @@ def test_near_rigid_verdicts_against_brute_force(arms, coarse_smms):
     move within a target's SMM: a 'dead' sample touches every sample of the other arm, an
     'apart' one clears those capsules in every one of them (numpy segment distances)."""
     from smmdesign.smm.pairing.arm_arm import RIGID_LINKS
-    from smmdesign.smm.pairing.arm_arm_kernel import touch_rigid
+    from smmdesign.smm.pairing.target_pairs_kernel import touch_rigid
 
     bases, smms = coarse_smms
     rigid = np.isin(arms[1].capsules.link, RIGID_LINKS)

@@ -12,7 +12,8 @@ Filter). With arc weights w0_i, w1_j (unit weights for a set of zero total lengt
   MD_pair = min(MD_arm0, MD_arm1), 0 when none. When every pair is compatible MD_arm0 is
   MD(U_P) and MD_arm1 is MD(U_C): then the paper's values are returned as they are.
 
-Exact over the sampled sets (arm_arm_kernel.py: bounding-volume trees over the samples).
+Exact over the sampled sets (arm_arm_kernel.py: bounding-volume trees over the samples;
+target_pairs_kernel.py: capsule ends, the near-rigid test and the loop over target pairs).
 """
 
 from __future__ import annotations
@@ -57,7 +58,7 @@ class PairCompatibility:
 def capsules_in_world(robot: Robot, base_in_world: np.ndarray,
                       q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Capsule ends of the arm (links and tool) in the world, (n, 7) -> (n, C, 3) twice [m]."""
-    from smmdesign.smm.pairing.arm_arm_kernel import capsule_ends
+    from smmdesign.smm.pairing.target_pairs_kernel import capsule_ends
 
     return capsule_ends(np.ascontiguousarray(q, dtype=float),
                         *_capsule_frame(robot, base_in_world))
@@ -109,7 +110,7 @@ def pair_compatibility(robots: tuple[Robot, Robot], bases_in_world: np.ndarray,
     if mesh_band > 0.0:
         return _with_meshes(robots, bases_in_world, smms, paper_md, paper_m, best_only,
                             mesh_band)
-    from smmdesign.smm.pairing.arm_arm_kernel import all_pairs_kernel
+    from smmdesign.smm.pairing.target_pairs_kernel import all_pairs_kernel
 
     (order0, start0), (order1, start1) = (feasible_by_target(s) for s in smms)
     rigid = [np.isin(r.capsules.link, RIGID_LINKS) for r in robots]
@@ -143,13 +144,13 @@ def _with_meshes(robots: tuple[Robot, Robot], bases_in_world: np.ndarray,
                  smms: tuple[SMM, SMM], paper_md: np.ndarray, paper_m: np.ndarray,
                  best_only: bool, mesh_band: float) -> PairCompatibility:
     """pair_compatibility with the contacts decided on the meshes (mesh_band > 0)."""
-    from smmdesign.smm.pairing.arm_arm_kernel import (
+    from smmdesign.smm.pairing.arm_arm_kernel import pair_kernel
+    from smmdesign.smm.pairing.mesh_decision import PairMeshes
+    from smmdesign.smm.pairing.target_pairs_kernel import (
         capsule_ends,
-        pair_kernel,
         pair_values,
         touch_rigid,
     )
-    from smmdesign.smm.pairing.mesh_decision import PairMeshes
 
     n = smms[0].n_targets
     feasible = np.zeros(n, dtype=bool)

@@ -1,7 +1,7 @@
 """Arm–arm verdicts within the capsules' slack decided on the meshes (smm/mesh_verdict.py).
 
 Rigid parts. For one target pair, the other arm's base, link 7 and tool are rigid: the same in
-all its samples up to rounding (`dev`). The capsule test (arm_arm_kernel.touch_rigid) finds
+all its samples up to rounding (`dev`). The capsule test (target_pairs_kernel.touch_rigid) finds
 the samples of this arm that surely clear those parts; each other sample is decided per part
 pair: capsules apart (clearance - dev > 0) is apart, touching by more than the two parts' slack
 is a contact, and in between coal decides on the meshes (the tool's capsules are its model:
