@@ -354,15 +354,15 @@ def test_unexpected_errors_are_one_line_unless_traceback(monkeypatch, tmp_path, 
 
 
 def test_compile_notice_once_and_periodic_lines(monkeypatch, capsys):
-    import smmdesign.cli as cli
+    import smmdesign.progress as progress
 
-    monkeypatch.setattr(cli, "_kernels_cached", lambda: False)
-    monkeypatch.setattr(cli, "_compile_notice_given", False)
-    with cli._working("first", every=0.01):
+    monkeypatch.setattr(progress, "kernels_cached", lambda: False)
+    monkeypatch.setattr(progress, "_compile_notice_given", False)
+    with progress.working("first", every=0.01):
         err = ""
         while "first... " not in err:  # until the first periodic line (no time limit asserted)
             err += capsys.readouterr().err
-    with cli._working("second"):
+    with progress.working("second"):
         pass
     err += capsys.readouterr().err
     assert err.count("compiling kernels (first run only, ~1-2 min)...") == 1

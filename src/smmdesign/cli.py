@@ -15,8 +15,6 @@ import os
 import re
 import sys
 import tempfile
-import threading
-import time
 import warnings
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
@@ -26,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from smmdesign.errors import SmmDesignError
+from smmdesign.progress import log_to_stderr, working
 
 TASKSET_HELP = "task-set HDF5 file, or a target file (.csv, .json; world frame)"
 DESIGN_HELP = ("the design's fields in the config's order, comma-separated, e.g. "
@@ -37,8 +36,6 @@ CONFIG_HELP = ("config YAML file(s); later files override earlier ones, deep-mer
 IMAGE_FORMATS = {".png": "PNG", **({".jpg": "JPEG", ".jpeg": "JPEG"}
                                    if importlib.util.find_spec("PIL") is not None else {})}
 HTML_SUFFIXES = {".html": "HTML", ".htm": "HTML"}
-HEARTBEAT_SECONDS = 15.0  # period of the "still working" lines on stderr [s]
-_compile_notice_given = False  # the kernel notice: once per process
 
 EXAMPLES = {
     "evaluate": """examples:
@@ -166,68 +163,6 @@ def _replace_atomically(source: Path, output: Path, fmt: str) -> None:
             os.unlink(tmp)
 
 
-def _kernels_cached() -> bool:
-    """Whether numba's on-disk cache holds every kernel module of the package (no compile)."""
-    tag = f"py{sys.version_info.major}{sys.version_info.minor}"
-    cache_dir = os.environ.get("NUMBA_CACHE_DIR")
-    package = Path(__file__).resolve().parent
-    for source in package.rglob("*.py"):
-        try:
-            if "cache=True" not in source.read_text(encoding="utf-8"):
-                continue
-        except OSError:
-            continue
-        folders = ([Path(cache_dir)] if cache_dir else []) + [source.parent / "__pycache__"]
-        if not any(next(f.rglob(f"{source.stem}.*.{tag}.nbi"), None) is not None
-                   for f in folders if f.is_dir()):
-            return False
-    return True
-
-
-@contextmanager
-def _working(what: str, every: float = HEARTBEAT_SECONDS) -> Iterator[None]:
-    """A line on stderr now and every `every` seconds while the block runs (and a notice when
-    the numba kernels are about to be compiled)."""
-    global _compile_notice_given
-    if not _compile_notice_given and not _kernels_cached():
-        print("smmdesign: compiling kernels (first run only, ~1-2 min)...", file=sys.stderr,
-              flush=True)
-    _compile_notice_given = True
-    print(f"smmdesign: {what}...", file=sys.stderr, flush=True)
-    start, done = time.perf_counter(), threading.Event()
-
-    def beat() -> None:
-        while not done.wait(every):
-            print(f"smmdesign: {what}... {time.perf_counter() - start:.0f} s", file=sys.stderr,
-                  flush=True)
-
-    thread = threading.Thread(target=beat, daemon=True)
-    thread.start()
-    try:
-        yield
-    finally:
-        done.set()
-        thread.join()
-
-
-@contextmanager
-def _log_to_stderr() -> Iterator[None]:
-    """The package's progress lines (the `smmdesign` logger, INFO) on stderr for the block."""
-    import logging
-
-    logger = logging.getLogger("smmdesign")
-    handler = logging.StreamHandler(sys.stderr)
-    handler.setFormatter(logging.Formatter("smmdesign: %(message)s"))
-    level = logger.level
-    logger.addHandler(handler)
-    logger.setLevel(logging.INFO)
-    try:
-        yield
-    finally:
-        logger.removeHandler(handler)
-        logger.setLevel(level)
-
-
 def _parse_design(text: str, fields: tuple[str, ...]) -> np.ndarray:
     try:
         values = [float(v) for v in text.split(",")]
@@ -260,7 +195,7 @@ def _evaluate(args: argparse.Namespace) -> int:
         tasks = read_target_file(args.taskset)
     else:
         tasks = read_tasks(args.taskset)
-    with _working(f"scoring the design on {len(tasks)} tuples of {args.taskset}"):
+    with working(f"scoring the design on {len(tasks)} tuples of {args.taskset}"):
         ev = st.model.evaluate(rho, tasks)
     out = {"success_rate": ev.success_rate, "md": ev.md, "m": ev.m, "n_targets": ev.n_targets,
            "shoulders_feasible": ev.shoulders_feasible}
@@ -297,7 +232,7 @@ def _evaluated(args: argparse.Namespace) -> Iterator[tuple[Any, Path, Path, Path
         write_design_json(design, "cli", rho, 0.0, 0, 0.0, st.design.parameterization,
                           note=f"smmdesign {args.command}")
         taskset = _taskset_file(args.taskset, Path(tmp))
-        with _working(f"tracing the design's self-motion manifolds on {args.taskset}"):
+        with working(f"tracing the design's self-motion manifolds on {args.taskset}"):
             evaluate(st.model, "cli", name, design, taskset, smm, summary)
         yield st, design, smm, summary, taskset
 
@@ -309,7 +244,7 @@ def _render(args: argparse.Namespace) -> int:
     _check_taskset(args.taskset)
     with _evaluated(args) as (st, design, _, summary, taskset):
         png = design.with_name("render.png")
-        with _working("rendering"):
+        with working("rendering"):
             render(st.robot, st.environment, st.render, design, taskset, summary, png)
         _replace_atomically(png, Path(args.output), fmt)
     print(f"wrote {args.output}")
@@ -322,7 +257,7 @@ def _view(args: argparse.Namespace) -> int:
     _check_output(args.output, HTML_SUFFIXES)
     _check_taskset(args.taskset)
     with _evaluated(args) as (st, design, smm, _, taskset):
-        with _working("writing the viewer"):
+        with working("writing the viewer"):
             viewer(st.robot, st.environment, st.render, "design", design, smm, taskset,
                    args.output)
     print(f"wrote {args.output}")
@@ -344,7 +279,7 @@ def _add_arm(args: argparse.Namespace) -> int:
         raise CliError(f"--opening must be in [0, 1], got {args.opening}")
     settings = AddArmSettings(opening=args.opening,
                               **{k: v for k, v in given.items() if v is not None})
-    with _working(f"describing the arm {args.base} .. {args.tip} of {args.urdf}"):
+    with working(f"describing the arm {args.base} .. {args.tip} of {args.urdf}"):
         result = add_arm(args.urdf, args.base, args.tip, args.out, tuple(args.tool_offset),
                          args.name, settings, smm_completeness)
     print(f"wrote {result.urdf} and {result.srdf}\n{summary(result)}\n\nconfig lines:\n"
@@ -447,7 +382,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                                                             else argv))
     prefix = f"smmdesign {args.command}: error:"
     try:
-        with _log_to_stderr():
+        with log_to_stderr():
             return int(args.func(args))
     except KeyboardInterrupt:
         print(f"smmdesign {args.command}: interrupted", file=sys.stderr)
